@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.25)
+project(bladerow VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Flutter and forced response of mistuned blade rows (Kaza & Kielb 1981)")
+
+# Tests, benchmarks and apps default ON only when bladerow is the top-level project.
+option(BLADEROW_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(BLADEROW_BUILD_BENCH "Build the Google Benchmark executables" ${PROJECT_IS_TOP_LEVEL})
+option(BLADEROW_BUILD_APPS "Build the bladerow command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(BLADEROW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_EXTENSIONS OFF)
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+
+# Warnings are a per-target property (never global flags); see bladerow_warnings().
+add_library(bladerow_warnings INTERFACE)
+target_compile_options(bladerow_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(BLADEROW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(lib)
+if(BLADEROW_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(BLADEROW_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BLADEROW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- install / export -------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS bladerow EXPORT bladerowTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY lib/include/bladerow DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT bladerowTargets NAMESPACE bladerow::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bladerow)
+configure_package_config_file(cmake/bladerowConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/bladerowConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bladerow)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/bladerowConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/bladerowConfig.cmake
+              ${PROJECT_BINARY_DIR}/bladerowConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bladerow)

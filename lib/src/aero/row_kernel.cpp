@@ -1,0 +1,117 @@
+#include "aero/row_kernel.hpp"
+
+#include <cmath>
+
+#include "aero/exp_integral.hpp"
+
+namespace bladerow::detail {
+
+namespace {
+constexpr double kPi = M_PI;
+const cdouble kI(0.0, 1.0);
+// |z| below which f(z) - 1/z is summed from its Taylor series (radius of convergence 1).
+constexpr double kTaylorRadius = 0.25;
+}  // namespace
+
+RowKernel::RowKernel(double gap_semichords, double stagger, double beta)
+    : gap_(gap_semichords), stagger_(stagger) {
+  beta_ = std::fmod(beta, 2.0 * kPi);
+  if (beta_ < 0.0) beta_ += 2.0 * kPi;
+  if (beta_ >= 2.0 * kPi) beta_ = 0.0;
+  d_ = gap_ * cdouble(std::sin(stagger_), std::cos(stagger_));
+  dbar_ = std::conj(d_);
+  // The exponential series of f converges like e^{-2 pi m |Delta| cos(xi)/s}: one gap's worth of
+  // normal distance makes each term e^{-2 pi} smaller than the last.
+  far_distance_ = gap_ / std::cos(stagger_);
+
+  // Taylor coefficients of f(z) - 1/z = (e^{i beta z} B(2 pi i z) - 1)/z with
+  // B(t) = t/(e^t - 1) = sum_n B_n t^n / n! (Bernoulli numbers). The coefficient of z^n in
+  // B(2 pi i z) is B_n (2 pi i)^n / n!; for n = 2m >= 2 Euler's formula
+  // B_2m = (-1)^{m+1} 2 (2m)! zeta(2m) / (2 pi)^{2m} makes it exactly -2 zeta(2m) (the i^{2m}
+  // cancels the sign), for n = 1 it is -pi i, for odd n >= 3 zero. (The textbook recurrence for
+  // B_n is numerically unstable; this is not.)
+  constexpr int n_terms = kTaylorTerms + 1;
+  std::array<cdouble, n_terms> bt{}, ex{};  // coefficients of B(2 pi i z) and e^{i beta z}
+  bt[0] = 1.0;
+  bt[1] = cdouble(0.0, -kPi);
+  for (int n = 2; n < n_terms; n += 2) {
+    double zeta = 0.0;
+    if (n == 2) {
+      zeta = kPi * kPi / 6.0;
+    } else {
+      for (int j = 2000; j >= 1; --j) zeta += std::pow(static_cast<double>(j), -n);
+    }
+    bt[n] = -2.0 * zeta;
+  }
+  cdouble pb = 1.0;
+  double fact = 1.0;
+  for (int n = 0; n < n_terms; ++n) {
+    if (n > 0) fact *= n;
+    ex[n] = pb / fact;
+    pb *= cdouble(0.0, beta_);
+  }
+  for (int n = 1; n < n_terms; ++n) {
+    cdouble c = 0.0;
+    for (int j = 0; j <= n; ++j) c += ex[j] * bt[n - j];
+    taylor_[n - 1] = c;
+  }
+}
+
+cdouble RowKernel::f(cdouble z) const {
+  // For Im z > 0: f = -2 pi i e^{i beta z}/(1 - e^{2 pi i z});
+  // for Im z < 0: f = 2 pi i e^{i (beta - 2 pi) z}/(1 - e^{-2 pi i z}). Both forms only ever
+  // exponentiate decaying quantities.
+  if (z.imag() >= 0.0) {
+    return -2.0 * kPi * kI * std::exp(kI * beta_ * z) / (1.0 - std::exp(2.0 * kPi * kI * z));
+  }
+  return 2.0 * kPi * kI * std::exp(kI * (beta_ - 2.0 * kPi) * z) /
+         (1.0 - std::exp(-2.0 * kPi * kI * z));
+}
+
+cdouble RowKernel::f_minus_pole(cdouble z) const {
+  if (std::abs(z) < kTaylorRadius) {
+    cdouble s = 0.0;
+    for (int n = kTaylorTerms - 1; n >= 0; --n) s = s * z + taylor_[n];
+    return s;
+  }
+  return f(z) - 1.0 / z;
+}
+
+cdouble RowKernel::full(double delta) const {
+  return -(f(delta / d_) / d_ + f(delta / dbar_) / dbar_) / (4.0 * kPi);
+}
+
+cdouble RowKernel::regular(double delta) const {
+  // 1/(z d) = 1/Delta for both terms, so K + 1/(2 pi Delta) = -(1/4pi)[g(Delta/d)/d + g(.)/dbar].
+  return -(f_minus_pole(delta / d_) / d_ + f_minus_pole(delta / dbar_) / dbar_) / (4.0 * kPi);
+}
+
+cdouble RowKernel::far_upstream_integral(double X, double x_source, double k) const {
+  // For Delta < 0 (cos xi > 0):
+  //   K(Delta) = (i/2) [ sum_{m>=0} e^{lambda_m Delta}/d - sum_{m>=1} e^{mu_m Delta}/conj d ],
+  //   lambda_m = i (beta + 2 pi m)/d,  mu_m = i (beta - 2 pi m)/conj d,  Re lambda, Re mu >= 0,
+  // and int_{-inf}^{X} e^{ikx} e^{lambda (x - x')} dx = e^{ikX + lambda (X - x')}/(ik + lambda).
+  const double D = X - x_source;  // < 0
+  const cdouble ik(0.0, k);
+  const cdouble eikx = std::exp(ik * X);
+  cdouble series = 0.0;
+  for (int m = 0; m < 100000; ++m) {
+    const cdouble lam = kI * (beta_ + 2.0 * kPi * m) / d_;
+    const cdouble t1 = std::exp(lam * D) / ((ik + lam) * d_);
+    cdouble t2 = 0.0;
+    if (m >= 1) {
+      const cdouble mu = kI * (beta_ - 2.0 * kPi * m) / dbar_;
+      t2 = std::exp(mu * D) / ((ik + mu) * dbar_);
+    }
+    series += t1 - t2;
+    if (m >= 1 && (std::abs(t1) + std::abs(t2) < 1e-17 * std::abs(series) ||
+                   std::exp(lam.real() * D) < 1e-18))
+      break;
+  }
+  series *= 0.5 * kI * eikx;
+  const cdouble tail =
+      std::exp(ik * x_source) * exp_integral_e1_imag(k * (x_source - X)) / (2.0 * kPi);
+  return series - tail;
+}
+
+}  // namespace bladerow::detail

@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# bladerow_add_test(<name> <sources...>): one GoogleTest executable, registered with CTest.
+# Tests may include the library's private headers (lib/src) to test detail code.
+function(bladerow_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE bladerow::bladerow GTest::gtest_main bladerow_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Each folder owns its CMakeLists.txt.
+foreach(dir aero aero_vlm structure solvers cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
