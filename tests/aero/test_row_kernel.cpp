@@ -41,16 +41,33 @@ TEST(RowKernel, DerivativeMatchesDirectSum) {
   }
 }
 
+// K + 1/(2 pi Delta) from the closed form of f in long double (as in the header).
+cdouble regular_long_double(double delta_d, double s, double xi, double beta) {
+  using cl = std::complex<long double>;
+  const long double pi = 3.141592653589793238462643383279502884L, delta = delta_d;
+  const cl I(0.0L, 1.0L);
+  auto f = [&](cl z) {
+    if (z.imag() >= 0)
+      return -2.0L * pi * I * std::exp(I * (long double)beta * z) /
+             (1.0L - std::exp(2.0L * pi * I * z));
+    return 2.0L * pi * I * std::exp(I * ((long double)beta - 2.0L * pi) * z) /
+           (1.0L - std::exp(-2.0L * pi * I * z));
+  };
+  const cl d = (long double)s * cl(std::sin((long double)xi), std::cos((long double)xi));
+  const cl k = -(f(delta / d) / d + f(delta / std::conj(d)) / std::conj(d)) / (4.0L * pi) +
+               1.0L / (2.0L * pi * delta);
+  return {static_cast<double>(k.real()), static_cast<double>(k.imag())};
+}
+
 TEST(RowKernel, RegularPartIsKernelMinusIsolatedVortexAndSmoothAtZero) {
   const RowKernel K(1.068, 0.97, 0.8);
   for (double delta : {-1.5, -0.6, 0.3, 1.2}) {
     EXPECT_LT(std::abs(K.regular(delta) - (K.full(delta) + 1.0 / (2 * M_PI * delta))), 1e-13);
   }
-  // Inside the Taylor-series region (|Delta|/s < 0.25) against the closed form minus the pole,
-  // which there loses at most a digit or two to cancellation.
+  // Inside the Taylor-series region (|Delta|/s < 0.25) against the closed form minus the pole
+  // evaluated in long double.
   for (double delta : {-0.26, -0.2, -0.1, 0.05, 0.15, 0.26}) {
-    const double tol = 1e-14 + 2e-15 / (delta * delta);  // cancellation in the closed form
-    EXPECT_LT(std::abs(K.regular(delta) - (K.full(delta) + 1.0 / (2 * M_PI * delta))), tol)
+    EXPECT_LT(std::abs(K.regular(delta) - regular_long_double(delta, 1.068, 0.97, 0.8)), 1e-15)
         << delta;
   }
   const cdouble k0 = K.regular(0.0);

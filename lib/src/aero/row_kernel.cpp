@@ -35,11 +35,14 @@ RowKernel::RowKernel(double gap_semichords, double stagger, double beta)
   bt[0] = 1.0;
   bt[1] = cdouble(0.0, -kPi);
   for (int n = 2; n < n_terms; n += 2) {
-    double zeta = 0.0;
-    if (n == 2) {
-      zeta = kPi * kPi / 6.0;
-    } else {
-      for (int j = 2000; j >= 1; --j) zeta += std::pow(static_cast<double>(j), -n);
+    // zeta(n): pi^2/6 for n = 2, else the sum to J plus its Euler-Maclaurin tail
+    // J^{1-n}/(n-1) - J^{-n}/2 (error ~ n J^{-n-1}/12, below 1e-22 for n >= 4).
+    double zeta = kPi * kPi / 6.0;
+    if (n > 2) {
+      constexpr int J = 2000;
+      zeta = std::pow(static_cast<double>(J), 1 - n) / (n - 1) -
+             0.5 * std::pow(static_cast<double>(J), -n);
+      for (int j = J; j >= 1; --j) zeta += std::pow(static_cast<double>(j), -n);
     }
     bt[n] = -2.0 * zeta;
   }
