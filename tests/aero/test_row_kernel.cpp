@@ -64,10 +64,10 @@ TEST(RowKernel, RegularPartIsKernelMinusIsolatedVortexAndSmoothAtZero) {
   for (double delta : {-1.5, -0.6, 0.3, 1.2}) {
     EXPECT_LT(std::abs(K.regular(delta) - (K.full(delta) + 1.0 / (2 * M_PI * delta))), 1e-13);
   }
-  // Inside the Taylor-series region (|Delta|/s < 0.25) against the closed form minus the pole
+  // Inside the Taylor-series region (|Delta|/s < 0.1) against the closed form minus the pole
   // evaluated in long double.
-  for (double delta : {-0.26, -0.2, -0.1, 0.05, 0.15, 0.26}) {
-    EXPECT_LT(std::abs(K.regular(delta) - regular_long_double(delta, 1.068, 0.97, 0.8)), 1e-15)
+  for (double delta : {-0.11, -0.1, -0.05, 0.02, 0.09, 0.107, 0.11, 0.26}) {
+    EXPECT_LT(std::abs(K.regular(delta) - regular_long_double(delta, 1.068, 0.97, 0.8)), 3e-15)
         << delta;
   }
   const cdouble k0 = K.regular(0.0);

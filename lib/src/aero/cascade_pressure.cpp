@@ -10,22 +10,30 @@ namespace bladerow::detail {
 
 Eigen::MatrixXcd steady_row_operator(const CollocationGrid& grid, const RowKernel& kernel) {
   const int M = grid.M;
-  Eigen::MatrixXcd B = grid.isolated_steady.cast<cdouble>();
-  const double w = M_PI / M;  // midpoint rule in theta; dx = sin(theta) dtheta is in q
-  for (int q = 0; q < M; ++q) {
-    for (int j = 0; j < M; ++j) B(j, q) += w * kernel.regular(grid.x(j) - grid.x(q));
-  }
-  return B;
+  Eigen::MatrixXcd K;
+  kernel.regular_block(grid.x.data(), M, grid.x.data(), M, K);
+  // Midpoint rule in theta; dx = sin(theta) dtheta is inside the nodal unknowns q.
+  return grid.isolated_steady.cast<cdouble>() + (M_PI / M) * K;
 }
 
 Eigen::VectorXcd upstream_functional(const CollocationGrid& grid, const RowKernel& kernel,
                                      double k) {
   const int M = grid.M;
   // Isolated part: Glauert-basis functional -> nodal weights via T^T u = U_glauert.
-  const std::vector<cdouble> Ug = isolated_upstream_functional(k, M);
-  Eigen::VectorXcd ug(M);
-  for (int l = 0; l < M; ++l) ug(l) = Ug[l];
-  Eigen::VectorXcd u = grid.transposed_lu.solve(ug);
+  // It depends on (k, M) only: remember the last one per thread (a sweep over beta at fixed k,
+  // as cascade_coefficients_all does, reuses it).
+  thread_local double cached_k = -1.0;
+  thread_local int cached_M = 0;
+  thread_local Eigen::VectorXcd cached_u;
+  if (cached_k != k || cached_M != M) {
+    const std::vector<cdouble> Ug = isolated_upstream_functional(k, M);
+    Eigen::VectorXcd ug(M);
+    for (int l = 0; l < M; ++l) ug(l) = Ug[l];
+    cached_u = grid.transposed_lu.solve(ug);
+    cached_k = k;
+    cached_M = M;
+  }
+  Eigen::VectorXcd u = cached_u;
 
   // Regular part: U_reg[p] = int p(x') Q(x') dx' = (pi/M) sum_q q_q Q(x_q), with
   //   Q(x') = int_{-inf}^{-1} e^{ikx} K_reg(x - x') dx
@@ -39,24 +47,20 @@ Eigen::VectorXcd upstream_functional(const CollocationGrid& grid, const RowKerne
   const int panels = static_cast<int>(std::ceil(L / panel));
   const double h = L / panels;
   const QuadratureRule& gl = gauss_legendre(16);
-  std::vector<double> xs;
-  std::vector<cdouble> ws;
-  xs.reserve(panels * 16);
-  ws.reserve(panels * 16);
+  Eigen::VectorXd xs(panels * 16);
+  Eigen::VectorXcd ws(panels * 16);
   for (int p = 0; p < panels; ++p) {
     for (int i = 0; i < 16; ++i) {
       const double x = X + h * (p + 0.5 * (gl.nodes[i] + 1.0));
-      xs.push_back(x);
-      ws.push_back(0.5 * h * gl.weights[i] * std::exp(cdouble(0.0, k * x)));
+      xs(16 * p + i) = x;
+      ws(16 * p + i) = 0.5 * h * gl.weights[i] * std::exp(cdouble(0.0, k * x));
     }
   }
-  const double wq = M_PI / M;
-  for (int q = 0; q < M; ++q) {
-    const double xq = grid.x(q);
-    cdouble Q = kernel.far_upstream_integral(X, xq, k);
-    for (std::size_t i = 0; i < xs.size(); ++i) Q += ws[i] * kernel.regular(xs[i] - xq);
-    u(q) += wq * Q;
-  }
+  Eigen::MatrixXcd Kn;
+  kernel.regular_block(xs.data(), static_cast<int>(xs.size()), grid.x.data(), M, Kn);
+  Eigen::VectorXcd far;
+  kernel.far_upstream_block(X, grid.x.data(), M, k, far);
+  u += (M_PI / M) * (Kn.transpose() * ws + far);
   return u;
 }
 

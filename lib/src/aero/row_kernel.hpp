@@ -21,6 +21,8 @@
 #include <array>
 #include <complex>
 
+#include <Eigen/Core>
+
 namespace bladerow::detail {
 
 using cdouble = std::complex<double>;
@@ -34,10 +36,20 @@ class RowKernel {
   cdouble full(double delta) const;
   /// Regular part K(Delta) + 1/(2 pi Delta), valid at Delta = 0 too.
   cdouble regular(double delta) const;
+  /// out(i, j) = K_reg(targets[i] - sources[j]) for whole blocks at once: the exponentials of
+  /// the closed form factor into per-point terms (e^{i beta (x_t - x_s)/d} = e^{i beta x_t/d}
+  /// e^{-i beta x_s/d}, likewise e^{2 pi i (x_t - x_s)/d}), so a pair costs a few complex
+  /// multiplications and one division per row direction. Points must satisfy
+  /// |x| cos(xi)/s < ~100 (no overflow of the per-point exponentials).
+  void regular_block(const double* targets, int n_targets, const double* sources, int n_sources,
+                     Eigen::MatrixXcd& out) const;
   /// int_{-inf}^{X} e^{i k x} K_reg(x - x') dx for x' - X >= far_min_distance(), k > 0:
   /// the exponential series of the row (term by term, Abel sense for the non-decaying beta = 0
   /// term) minus the isolated tail (1/(2 pi)) e^{i k x'} E1(i k (x' - X)).
   cdouble far_upstream_integral(double X, double x_source, double k) const;
+  /// The same for many sources at once (per-term exponentials by recurrence in m).
+  void far_upstream_block(double X, const double* sources, int n_sources, double k,
+                          Eigen::VectorXcd& out) const;
 
   /// Distance upstream beyond which far_upstream_integral's series converges quickly.
   double far_min_distance() const { return far_distance_; }
@@ -49,8 +61,10 @@ class RowKernel {
  private:
   cdouble f(cdouble z) const;             // row sum, closed form, overflow-safe
   cdouble f_minus_pole(cdouble z) const;  // f(z) - 1/z, analytic at 0
+  cdouble taylor(cdouble z) const;        // f(z) - 1/z by its series, |z| < kTaylorRadius
 
   static constexpr int kTaylorTerms = 34;
+  static const std::array<cdouble, kTaylorTerms + 1>& bernoulli_series();
   double gap_, stagger_, beta_;
   cdouble d_, dbar_;
   double far_distance_;

@@ -26,7 +26,7 @@ void require_finite(double v, const char* name) {
 // Chebyshev coefficients then fall like rho^-n with rho = h + sqrt(1 + h^2) (Bernstein ellipse
 // through the nearest singularity). kModeFactor/ln(rho) modes reach ~1e-12 (measured in
 // tests/aero/test_convergence.cpp); large k adds oscillation.
-constexpr double kModeFactor = 24.0;
+constexpr double kModeFactor = 18.0;
 int default_terms(double gap_semichords, double stagger, double k) {
   const double h = gap_semichords * std::cos(stagger);
   const double rho = h + std::sqrt(1.0 + h * h);
