@@ -1,0 +1,14 @@
+bladerow_add_test(test_solvers
+  test_operators.cpp
+  test_complex_frequency.cpp
+  test_aero_table.cpp
+  test_aero_table_csv.cpp
+  test_formulations_agree.cpp
+  test_equations_of_motion.cpp
+  test_tuned.cpp
+  test_alternating.cpp
+  test_isolated_section.cpp
+  test_forced_response.cpp
+  test_response_peak.cpp
+  test_whitehead_bound.cpp
+  test_bad_input.cpp)
