@@ -6,9 +6,19 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <optional>
 #include <utility>
 
 namespace bladerow::cli {
+namespace {
+
+// strtod/strtol skip leading blanks and accept an empty string as "0 characters read";
+// a value must be the number and nothing else.
+bool starts_like_number(const std::string& s) {
+  return !s.empty() && !std::isspace(static_cast<unsigned char>(s.front()));
+}
+
+}  // namespace
 
 ArgParser::ArgParser(std::string command, std::string summary)
     : command_(std::move(command)), summary_(std::move(summary)) {}
@@ -72,7 +82,7 @@ void ArgParser::require(bool ok, const std::string& name, const std::string& why
 
 double ArgParser::real(const std::string& name) const {
   const std::string& s = text(name);
-  const bool starts_ok = !s.empty() && !std::isspace(static_cast<unsigned char>(s.front()));
+  const bool starts_ok = starts_like_number(s);
   char* end = nullptr;
   const double v = starts_ok ? std::strtod(s.c_str(), &end) : 0.0;
   require(starts_ok && end == s.c_str() + s.size(), name, "not a number");
@@ -82,7 +92,7 @@ double ArgParser::real(const std::string& name) const {
 
 long ArgParser::integer(const std::string& name, long lo, long hi) const {
   const std::string& s = text(name);
-  const bool starts_ok = !s.empty() && !std::isspace(static_cast<unsigned char>(s.front()));
+  const bool starts_ok = starts_like_number(s);
   char* end = nullptr;
   errno = 0;
   const long v = starts_ok ? std::strtol(s.c_str(), &end, 10) : 0;

@@ -6,7 +6,6 @@
 // UsageError with a message that names the option and the value as typed; main() prints it on
 // stderr and exits with kExitUsage, so nothing reaches stdout.
 #include <map>
-#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
