@@ -55,4 +55,5 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/bladerowConfigVersion.cma
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/bladerowConfig.cmake
               ${PROJECT_BINARY_DIR}/bladerowConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/bladerowDependencies.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bladerow)

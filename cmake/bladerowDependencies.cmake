@@ -1,0 +1,35 @@
+# Private link dependencies of the fast solvers (lib/src/fast/): FFTW3, SuiteSparse KLU and
+# ARPACK-NG, as IMPORTED targets bladerow_dep::{fftw3,klu,arpack}. Included by lib/CMakeLists.txt
+# for the build and by the installed bladerowConfig.cmake, so that a consumer of the STATIC
+# library can resolve the $<LINK_ONLY:...> entries of the exported link interface. None of
+# these headers is reachable from lib/include/bladerow/ (they stay PRIVATE).
+# Debian 12 ships no CMake package for SuiteSparse 5.12 and FFTW's CMake config is incomplete,
+# so plain find_path / find_library are used (hints: CMAKE_PREFIX_PATH).
+function(_bladerow_import_library target header suffix)
+  # _bladerow_import_library(<target> <header> <include-suffix> <lib>...)
+  if(TARGET ${target})
+    return()
+  endif()
+  string(MAKE_C_IDENTIFIER "${target}" id)
+  find_path(BLADEROW_${id}_INCLUDE_DIR ${header} PATH_SUFFIXES ${suffix})
+  set(libs "")
+  foreach(name ${ARGN})
+    find_library(BLADEROW_${id}_${name}_LIBRARY ${name})
+    if(NOT BLADEROW_${id}_${name}_LIBRARY)
+      message(FATAL_ERROR "bladerow: library '${name}' not found (needed for ${target}); "
+                          "on Debian: apt-get install libfftw3-dev libsuitesparse-dev libarpack2-dev")
+    endif()
+    list(APPEND libs ${BLADEROW_${id}_${name}_LIBRARY})
+  endforeach()
+  if(NOT BLADEROW_${id}_INCLUDE_DIR)
+    message(FATAL_ERROR "bladerow: header '${header}' not found (needed for ${target})")
+  endif()
+  add_library(${target} INTERFACE IMPORTED)
+  set_target_properties(${target} PROPERTIES
+    INTERFACE_INCLUDE_DIRECTORIES "${BLADEROW_${id}_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "${libs}")
+endfunction()
+
+_bladerow_import_library(bladerow_dep::fftw3 fftw3.h "" fftw3)
+_bladerow_import_library(bladerow_dep::klu klu.h suitesparse klu btf amd colamd suitesparseconfig)
+_bladerow_import_library(bladerow_dep::arpack arpack.h arpack arpack)

@@ -1,0 +1,2 @@
+bladerow_add_test(test_fast
+  test_block_circulant.cpp)
