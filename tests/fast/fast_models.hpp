@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <vector>
@@ -117,12 +118,16 @@ inline std::string kind_name(Kind k) {
 ///   Random        sigma = 1 % on omega_alpha (seeded), every blade;
 ///   Rogue         blade N/3 with omega_alpha +3 %;
 ///   ExplicitList  explicit per-blade omega_alpha list with three blades changed;
+///   (BendingOnly rows: omega_h in place of omega_alpha throughout)
 ///   AllFields     every field of every blade randomly mistuned except the elastic axis;
 ///   Axes          AllFields plus the elastic axis.
 inline BladeRow make_row(int n, DofModel dof, Kind kind, bool damped, std::uint64_t seed = 7) {
   const BladeRow tuned = make_tuned_row(n, light_blade(damped), dof);
   MistuningSpec spec;
-  spec.field = BladeField::OmegaAlpha;
+  // The frequency that the DOF model keeps (a BendingOnly row ignores omega_alpha).
+  const BladeField field =
+      dof == DofModel::BendingOnly ? BladeField::OmegaH : BladeField::OmegaAlpha;
+  spec.field = field;
   switch (kind) {
     case Kind::Tuned:
       return tuned;
@@ -142,10 +147,11 @@ inline BladeRow make_row(int n, DofModel dof, Kind kind, bool damped, std::uint6
       return apply_mistuning(tuned, spec);
     case Kind::ExplicitList: {
       spec.kind = MistuningKind::Explicit;
-      spec.values.assign(static_cast<std::size_t>(n), 1.0);
-      spec.values[0] = 1.02;
-      spec.values[static_cast<std::size_t>(n / 2)] = 0.985;
-      spec.values[static_cast<std::size_t>(n - 1)] = 1.01;
+      const double nominal = get_field(tuned.blades[0], field);
+      spec.values.assign(static_cast<std::size_t>(n), nominal);
+      spec.values[0] = 1.02 * nominal;
+      spec.values[static_cast<std::size_t>(n / 2)] = 0.985 * nominal;
+      spec.values[static_cast<std::size_t>(n - 1)] = 1.01 * nominal;
       return apply_mistuning(tuned, spec);
     }
     case Kind::AllFields:
@@ -206,6 +212,13 @@ inline double max_abs(const std::vector<cd>& v) {
   double m = 0.0;
   for (cd z : v) m = std::max(m, std::abs(z));
   return m;
+}
+
+/// "1.234e-15": for RecordProperty.
+inline std::string sci(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", x);
+  return buf;
 }
 
 inline double rel_diff(const Eigen::MatrixXcd& x, const Eigen::MatrixXcd& ref) {
