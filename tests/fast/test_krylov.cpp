@@ -1,0 +1,156 @@
+// GMRES + KLU-preconditioned Krylov forced response against the dense E-matrix path, the
+// truncated approximation's error falling with q, and GMRES itself.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include "bladerow/fast/gmres.hpp"
+#include "bladerow/fast/krylov_solver.hpp"
+#include "bladerow/fast/truncated_impedance.hpp"
+#include "bladerow/operators/singular_system_error.hpp"
+#include "bladerow/solvers/forced_response.hpp"
+#include "fast_cases.hpp"
+
+namespace bladerow {
+namespace {
+
+using fasttest::Case;
+using fasttest::cd;
+using fasttest::Kind;
+
+class KrylovFast : public ::testing::TestWithParam<Case> {};
+
+TEST_P(KrylovFast, ResponseMatchesDenseEMatrix) {
+  const Case c = GetParam();
+  const BladeRow row = fasttest::make_row(c.n, c.dof, c.kind, c.damped);
+  const AeroTable table = fasttest::decaying_table(c.n, 300 + c.n, 0.05);
+  KrylovOptions options;
+  options.gmres.tolerance = 1e-13;
+  const KrylovSolver solver(row, table, options);
+  const AeroelasticSystem dense = assemble_system(row, table, Formulation::EMatrix);
+  double worst = 0.0;
+  int max_iterations = 0;
+  for (int r : {0, c.n / 2, c.n - 1}) {
+    for (double w : {0.6, 0.97, 1.0, 1.03, 1.25}) {
+      const WakeExcitation exc{r, cd(0.2, 0.7)};
+      KrylovSummary s;
+      const ForcedResponse f = solver.response(exc, w, &s);
+      EXPECT_TRUE(s.gmres.converged()) << s.BriefReport();
+      max_iterations = std::max(max_iterations, s.gmres.iterations);
+      const ForcedResponse e = solve_response(dense, exc, w);
+      worst = std::max(worst, fasttest::rel_diff(f.blades, e.blades));
+      worst = std::max(worst, fasttest::rel_diff(f.waves, e.waves));
+    }
+  }
+  EXPECT_LE(worst, 1e-10);
+  RecordProperty("worst_relative_difference", fasttest::sci(worst));
+  RecordProperty("max_gmres_iterations", max_iterations);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rows, KrylovFast,
+    ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Axes, Kind::Alternating,
+                                               Kind::Rogue, Kind::ExplicitList, Kind::AllFields})),
+    fasttest::CaseName());
+
+TEST(KrylovFast, RealCascadeEveryBladeMistunedN56) {
+  const int n = 56;
+  BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  for (auto& b : row.blades) b.mu = 258.5;
+  const AeroTable table = fasttest::cascade_table(n, 1.2, row.blades[0].a);
+  KrylovOptions options;
+  options.gmres.tolerance = 1e-13;
+  const KrylovSolver solver(row, table, options);
+  for (double w : {0.98, 0.995, 1.0, 1.01}) {
+    const WakeExcitation exc{11, 1.0};
+    KrylovSummary s;
+    const ForcedResponse f = solver.response(exc, w, &s);
+    const ForcedResponse e = response_e_matrix(row, table, exc, w);
+    EXPECT_LE(fasttest::rel_diff(f.blades, e.blades), 1e-10) << s.BriefReport();
+  }
+}
+
+// The truncated matrix alone: its error (against the dense solution, and as reported by the
+// exact residual) falls as q grows, and vanishes once 2q + 1 >= N.
+TEST(TruncatedApproximation, ErrorFallsWithNeighbours) {
+  const int n = 40;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 17, 0.0);
+  const WakeExcitation exc{5, 1.0};
+  const ForcedResponse e = response_e_matrix(row, table, exc, 0.98);
+  double previous = 1e300, previous_residual = 1e300;
+  for (int q : {0, 1, 2, 4, 8, 20}) {
+    KrylovOptions options;
+    options.neighbours = q;
+    const KrylovSolver solver(row, table, options);
+    double residual = 0.0;
+    const ForcedResponse t = solver.truncated_response(exc, 0.98, &residual);
+    const double err = fasttest::rel_diff(t.blades, e.blades);
+    RecordProperty("error_q" + std::to_string(q), fasttest::sci(err));
+    RecordProperty("residual_q" + std::to_string(q), fasttest::sci(residual));
+    EXPECT_LT(err, previous) << "q = " << q;
+    EXPECT_LT(residual, previous_residual) << "q = " << q;
+    previous = err;
+    previous_residual = residual;
+  }
+  EXPECT_LE(previous, 1e-12);
+}
+
+TEST(TruncatedApproximation, MatrixIsTheBandOfTheDenseImpedance) {
+  const int n = 9;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true);
+  const AeroTable table = fasttest::decaying_table(n, 2, 0.1);
+  const RowImpedance z(row, table);
+  const cd gamma(0.97, 0.02);
+  const Eigen::MatrixXcd dense = z.to_dense(gamma);
+  const TruncatedImpedance t(z, 2);
+  EXPECT_EQ(t.nonzeros(), n * 5 * 4);
+  const Eigen::MatrixXcd band = Eigen::MatrixXcd(t.matrix(gamma));
+  for (int s = 0; s < n; ++s) {
+    for (int u = 0; u < n; ++u) {
+      const int dist = std::min(std::abs(s - u), n - std::abs(s - u));
+      const Eigen::MatrixXcd want = dist <= 2 ? Eigen::MatrixXcd(dense.block(2 * s, 2 * u, 2, 2))
+                                              : Eigen::MatrixXcd::Zero(2, 2);
+      EXPECT_LE((band.block(2 * s, 2 * u, 2, 2) - want).norm(), 1e-15 * dense.norm());
+    }
+  }
+  EXPECT_THROW(TruncatedImpedance(z, -1), std::invalid_argument);
+}
+
+TEST(Gmres, SolvesARandomSystemAndReportsStatus) {
+  const int n = 30;
+  fasttest::Uniform u(1);
+  Eigen::MatrixXcd a(n, n);
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) a(i, j) = u.complex(1.0);
+  }
+  a.diagonal().array() += 8.0;
+  Eigen::VectorXcd b(n);
+  for (int i = 0; i < n; ++i) b(i) = u.complex(1.0);
+  const VectorMap op = [&](const Eigen::Ref<const Eigen::VectorXcd>& x,
+                           Eigen::Ref<Eigen::VectorXcd> y) { y = a * x; };
+  Eigen::VectorXcd x = Eigen::VectorXcd::Zero(n);
+  GmresOptions o;
+  o.restart = 7;  // force restarts
+  o.tolerance = 1e-13;
+  const GmresSummary s = gmres(op, {}, b, x, o);
+  EXPECT_TRUE(s.converged()) << s.BriefReport();
+  EXPECT_GT(s.cycles, 1);
+  EXPECT_LE((a * x - b).norm(), 1e-13 * b.norm() * 1.0001);
+  EXPECT_LE((x - a.partialPivLu().solve(b)).norm(), 1e-11 * x.norm());
+  // Exact preconditioner: one iteration.
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
+  const VectorMap pre = [&](const Eigen::Ref<const Eigen::VectorXcd>& x0,
+                            Eigen::Ref<Eigen::VectorXcd> y) { y = lu.solve(x0); };
+  Eigen::VectorXcd x2 = Eigen::VectorXcd::Zero(n);
+  EXPECT_LE(gmres(op, pre, b, x2, o).iterations, 2);
+  o.max_iterations = 3;
+  o.restart = 40;
+  Eigen::VectorXcd x3 = Eigen::VectorXcd::Zero(n);
+  EXPECT_EQ(gmres(op, {}, b, x3, o).status, GmresStatus::MaxIterations);
+  o.tolerance = 0.0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bladerow
