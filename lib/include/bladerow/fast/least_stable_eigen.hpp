@@ -1,0 +1,88 @@
+#pragma once
+// The least stable eigenvalues (largest mu_bar = -Im(1/sqrt(gamma)), principal root, see
+// solvers/complex_frequency.hpp) of a row with every blade mistuned, by shift-invert Arnoldi
+// (ARPACK-NG znaupd/zneupd, private) on the mistuned eigen-operator H = K^{-1}(M + A)
+// (mistuned_eigen_operator.hpp): each operator application is one GMRES solve with the exact
+// FFT-applied Z(sigma), preconditioned by the KLU factors of Z_q(sigma).
+//
+// Shifts: unless one is given, taken from the tuned eigenvalues of the row's MEAN blade (every
+// property averaged; tuned_symbol.hpp), since mistuning moves eigenvalues by about the
+// mistuning level from the tuned ones: the `search` tuned eigenvalues of largest mu_bar are
+// grouped greedily (groups 0.2 |lambda| apart, e.g. the bending and torsion branches of a
+// coupled row) and each group's least stable member is a shift. ARPACK returns the `search`
+// eigenvalues nearest each shift; the union is sorted by mu_bar. While some tuned inclusion
+// disc (below) outside every searched disc could still hold an eigenvalue less stable than
+// the count-th found, a further shift is placed at its centre (at most max_shifts runs). The
+// `count` largest mu_bar are returned.
+//
+// What is guaranteed. Every returned pair is an eigenpair of the exact operator to the
+// reported residual ||Z(gamma) x|| / (||Z||_est ||x||). The returned set is the count least
+// stable among the eigenvalues inside the discs |gamma - sigma_j| < R_j (R_j the distance of
+// the farthest eigenvalue found for shift j) that ARPACK found, i.e. among all eigenvalues in
+// those discs unless the Krylov space missed one
+// (possible in principle for any Arnoldi method, not observed in the tests). Outside the disc
+// the solver proves a bound when it can: by Bauer-Fike, every eigenvalue lies within
+// rho = kappa(V) ||H - H_0|| of a tuned eigenvalue of the mean blade (V the tuned modal
+// matrix, block-diagonal in waves, so kappa and ||H - H_0|| cost O(N)); the maximum of mu_bar
+// over the inclusion discs not inside a search disc is `mu_bar_bound`, and the result is
+// `certified` when that bound is below the count-th returned mu_bar. For large N with
+// realistic mistuning rho exceeds the eigenvalue spacing, so expect certified = false there:
+// the result is then the least stable set near the shift, not a proof about the whole
+// spectrum. Rows with mistuned elastic axes get no bound (certified = false).
+//
+// Small problems (N d < search + 2, where Arnoldi has no room) use the dense eigen-solve.
+#include <complex>
+#include <optional>
+#include <string>
+
+#include "bladerow/fast/krylov_solver.hpp"
+#include "bladerow/solvers/eigenmode.hpp"
+
+namespace bladerow {
+
+enum class LeastStableMethod { ShiftInvertArnoldi, Dense };
+/// "shift-invert-arnoldi", "dense".
+std::string ToString(LeastStableMethod method);
+
+/// The inner solver defaults of the eigen-solve: GMRES to 1e-13 (the Arnoldi relation inherits
+/// the inner solves' error).
+KrylovOptions eigen_krylov_defaults();
+
+struct LeastStableOptions {
+  int count = 10;            ///< eigenvalues returned, >= 1
+  int search = 0;            ///< eigenvalues computed near the shift; 0: max(2 count, count + 10)
+  int subspace = 0;          ///< Arnoldi basis size ncv; 0: max(2 search + 1, search + 20), <= N d
+  double tolerance = 1e-12;  ///< ARPACK's relative Ritz tolerance, > 0
+  int max_restarts = 300;    ///< ARPACK update iterations, >= 1
+  int max_shifts = 4;        ///< shift-invert runs at most (see "Shifts" above), >= 1
+  std::optional<std::complex<double>> shift;  ///< unset: chosen from the tuned eigenvalues
+  KrylovOptions krylov = eigen_krylov_defaults();
+
+  /// Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+struct LeastStableSummary {
+  LeastStableMethod method = LeastStableMethod::ShiftInvertArnoldi;
+  std::complex<double> shift;  ///< the first shift
+  int requested = 0;           ///< count
+  int found = 0;               ///< converged eigenvalues near the shift
+  int operator_solves = 0;     ///< GMRES solves (Arnoldi operator applications)
+  int gmres_iterations = 0;    ///< in total
+  int arnoldi_restarts = 0;
+  int shifts = 0;                 ///< shift-invert runs
+  double max_residual = 0.0;      ///< worst ||Z(gamma) x|| / (||Z||_est ||x||) of those returned
+  double search_radius = 0.0;     ///< max |gamma - sigma| over the found eigenvalues
+  double inclusion_radius = 0.0;  ///< Bauer-Fike rho (+inf when not available)
+  double mu_bar_bound = 0.0;      ///< bound on mu_bar outside the search disc (+inf: none)
+  bool certified = false;
+
+  std::string BriefReport() const;
+};
+
+/// The count least stable modes (normalised as eigenmode.hpp states), least stable first.
+EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
+                               const LeastStableOptions& options = {},
+                               LeastStableSummary* summary = nullptr);
+
+}  // namespace bladerow

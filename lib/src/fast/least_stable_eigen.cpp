@@ -1,0 +1,333 @@
+#include "bladerow/fast/least_stable_eigen.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "bladerow/fast/mistuned_eigen_operator.hpp"
+#include "bladerow/fast/tuned_symbol.hpp"
+#include "bladerow/structure/random_normal.hpp"
+#include "fast/arpack_shift_invert.hpp"
+#include "fast/wave_output.hpp"
+#include "solvers/mode_builder.hpp"
+#include "solvers/model_blocks.hpp"
+
+namespace bladerow {
+
+using cd = std::complex<double>;
+
+std::string ToString(LeastStableMethod method) {
+  return method == LeastStableMethod::Dense ? "dense" : "shift-invert-arnoldi";
+}
+
+KrylovOptions eigen_krylov_defaults() {
+  KrylovOptions k;
+  k.gmres.tolerance = 1e-13;
+  k.neighbours = 4;
+  return k;
+}
+
+void LeastStableOptions::validate() const {
+  auto bad = [](const std::string& what) {
+    throw std::invalid_argument("LeastStableOptions: " + what);
+  };
+  if (count < 1) bad("count must be >= 1 (got " + std::to_string(count) + ")");
+  if (search != 0 && search < count) bad("search must be 0 (automatic) or >= count");
+  if (subspace != 0 && subspace < search + 2)
+    bad("subspace must be 0 (automatic) or >= search + 2");
+  if (!(tolerance > 0.0)) bad("tolerance must be > 0");
+  if (max_restarts < 1) bad("max_restarts must be >= 1");
+  if (max_shifts < 1) bad("max_shifts must be >= 1");
+  if (shift && !(std::isfinite(shift->real()) && std::isfinite(shift->imag()))) {
+    bad("shift must be finite");
+  }
+  krylov.validate();
+}
+
+std::string LeastStableSummary::BriefReport() const {
+  std::ostringstream os;
+  os << ToString(method) << ": " << requested << " least stable of " << found
+     << " found near sigma = " << shift << " (radius " << search_radius << "), " << operator_solves
+     << " solves, " << gmres_iterations << " GMRES iterations, " << arnoldi_restarts
+     << " restarts, " << shifts << " shifts, max residual " << max_residual << ", Bauer-Fike rho "
+     << inclusion_radius << ", mu_bar bound outside " << mu_bar_bound
+     << (certified ? " (certified)" : " (not certified)");
+  return os.str();
+}
+
+namespace {
+
+BladeProperties mean_blade(const BladeRow& row) {
+  BladeProperties m{};
+  m.mu = m.r_alpha = m.x_alpha = m.a = m.omega_h = m.omega_alpha = m.zeta_h = m.zeta_alpha = 0.0;
+  for (const auto& b : row.blades) {
+    m.mu += b.mu;
+    m.r_alpha += b.r_alpha;
+    m.x_alpha += b.x_alpha;
+    m.a += b.a;
+    m.omega_h += b.omega_h;
+    m.omega_alpha += b.omega_alpha;
+    m.zeta_h += b.zeta_h;
+    m.zeta_alpha += b.zeta_alpha;
+  }
+  const double n = static_cast<double>(row.size());
+  m.mu /= n;
+  m.r_alpha /= n;
+  m.x_alpha /= n;
+  m.a /= n;
+  m.omega_h /= n;
+  m.omega_alpha /= n;
+  m.zeta_h /= n;
+  m.zeta_alpha /= n;
+  return m;
+}
+
+double norm2(const Eigen::MatrixXcd& a) {
+  return Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues()(0);
+}
+
+double mu_bar(cd gamma) {
+  return frequency_from_gamma(gamma).mu_bar;
+}
+
+// Bauer-Fike radius for a common elastic axis (+inf otherwise).
+double bauer_fike_radius(const RowImpedance& model, const TunedSymbol& tuned) {
+  if (!model.common_axis()) return std::numeric_limits<double>::infinity();
+  const int n = model.blades();
+  const ImpedanceBlocks& ref = tuned.reference();
+  const Eigen::MatrixXcd h0 = ref.stiffness.cwiseInverse().asDiagonal() * ref.mass;
+  const Eigen::MatrixXcd k0_inv = ref.stiffness.cwiseInverse().asDiagonal();
+  double structural = 0.0, compliance = 0.0;
+  for (int s = 0; s < n; ++s) {
+    const ImpedanceBlocks& b = model.blade(s);
+    const Eigen::MatrixXcd ks_inv = b.stiffness.cwiseInverse().asDiagonal();
+    structural = std::max(structural, norm2(ks_inv * b.mass - h0));
+    compliance = std::max(compliance, norm2(ks_inv - k0_inv));
+  }
+  double aero = 0.0, v_norm = 0.0, v_inv_norm = 0.0;
+  const std::vector<Eigen::MatrixXcd> p = tuned.wave_matrices();
+  for (int r = 0; r < n; ++r) {
+    aero = std::max(aero, norm2(model.aero().symbol_block(r)));
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(p[r], true);
+    Eigen::MatrixXcd v = es.eigenvectors();
+    for (Eigen::Index j = 0; j < v.cols(); ++j) v.col(j).normalize();
+    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(v);
+    if (!lu.isInvertible()) return std::numeric_limits<double>::infinity();
+    v_norm = std::max(v_norm, norm2(v));
+    v_inv_norm = std::max(v_inv_norm, norm2(lu.inverse()));
+  }
+  return v_norm * v_inv_norm * (structural + compliance * aero);
+}
+
+// ||H - H_0|| estimated by the same bound without kappa(V), for any axes (the axis
+// transforms' change of A is not included): the radius used to place further shifts when no
+// proof is available.
+double perturbation_estimate(const RowImpedance& model, const TunedSymbol& tuned) {
+  const ImpedanceBlocks& ref = tuned.reference();
+  const Eigen::MatrixXcd h0 = ref.stiffness.cwiseInverse().asDiagonal() * ref.mass;
+  const Eigen::MatrixXcd k0_inv = ref.stiffness.cwiseInverse().asDiagonal();
+  double structural = 0.0, compliance = 0.0, aero = 0.0;
+  for (int s = 0; s < model.blades(); ++s) {
+    const ImpedanceBlocks& b = model.blade(s);
+    const Eigen::MatrixXcd ks_inv = b.stiffness.cwiseInverse().asDiagonal();
+    structural = std::max(structural, norm2(ks_inv * b.mass - h0));
+    compliance = std::max(compliance, norm2(ks_inv - k0_inv));
+  }
+  for (int r = 0; r < model.blades(); ++r)
+    aero = std::max(aero, norm2(model.aero().symbol_block(r)));
+  return structural + compliance * aero;
+}
+
+// max of mu_bar over the closed disc D(c, rho) (harmonic: on the boundary), sampled with a
+// Lipschitz margin; +inf when the disc reaches gamma = 0.
+double max_mu_bar_on_disc(cd c, double rho) {
+  if (rho >= 0.5 * std::abs(c)) return std::numeric_limits<double>::infinity();
+  constexpr int kSamples = 64;
+  double best = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < kSamples; ++k) {
+    best = std::max(best, mu_bar(c + std::polar(rho, 2.0 * M_PI * k / kSamples)));
+  }
+  const double lipschitz = 0.5 * std::pow(std::abs(c) - rho, -1.5);  // |d mu_bar / d gamma|
+  return best + lipschitz * M_PI * rho / kSamples;
+}
+
+Eigenmode make_mode(const RowImpedance& model, cd gamma, const Eigen::VectorXcd& x) {
+  return detail::make_eigenmode(gamma, detail::unstack(x, model.blades(), model.dof()),
+                                detail::waves_of(x, model.blades(), model.dof()));
+}
+
+double operator_scale(const RowImpedance& model, double gamma_scale) {
+  double a = 0.0, b = 0.0;
+  for (int r = 0; r < model.blades(); ++r) a = std::max(a, model.aero().symbol_block(r).norm());
+  for (int s = 0; s < model.blades(); ++s) {
+    b = std::max(b, model.blade(s).mass.norm() + gamma_scale * model.blade(s).stiffness.norm());
+  }
+  return a + b;
+}
+
+}  // namespace
+
+EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
+                               const LeastStableOptions& options, LeastStableSummary* summary) {
+  options.validate();
+  auto solver = std::make_shared<const KrylovSolver>(row, table, options.krylov);
+  const RowImpedance& model = solver->model();
+  const int n = static_cast<int>(model.size());
+  if (options.count > n) {
+    throw std::invalid_argument("least_stable_eigen: count = " + std::to_string(options.count) +
+                                " exceeds the N d = " + std::to_string(n) + " eigenvalues");
+  }
+
+  // Tuned spectrum of the mean blade: the shift and the Bauer-Fike discs.
+  BladeRow mean_row = make_tuned_row(row.size(), mean_blade(row), row.dof);
+  mean_row.omega0 = model.omega0();
+  const TunedSymbol tuned(mean_row, table);
+  const std::vector<TunedMode> tuned_modes = tuned.eigen();  // least stable first
+  double gamma_scale = 0.0;
+  for (const auto& t : tuned_modes) gamma_scale = std::max(gamma_scale, std::abs(t.gamma));
+  const double z_scale = operator_scale(model, gamma_scale);
+
+  LeastStableSummary s;
+  s.requested = options.count;
+  const int search = std::min(
+      options.search > 0 ? options.search : std::max(2 * options.count, options.count + 10), n - 2);
+  // First shifts: the given one, or one per group of the `search` least stable tuned
+  // eigenvalues (greedy, groups 0.2 |lambda| apart; e.g. the bending and the torsion branch of
+  // a coupled row).
+  std::vector<cd> shifts;
+  if (options.shift) {
+    shifts.push_back(*options.shift);
+  } else {
+    for (int k = 0; k < std::min<int>(search, static_cast<int>(tuned_modes.size())); ++k) {
+      const cd l = tuned_modes[k].gamma;
+      bool near = false;
+      for (cd sh : shifts) near = near || std::abs(l - sh) <= 0.2 * std::abs(l);
+      if (!near && static_cast<int>(shifts.size()) < options.max_shifts) shifts.push_back(l);
+    }
+  }
+  if (shifts.empty()) shifts.push_back(tuned_modes.front().gamma);
+  s.shift = shifts.front();
+  s.inclusion_radius = bauer_fike_radius(model, tuned);
+  const bool provable = std::isfinite(s.inclusion_radius);
+  // Where unprovable (mistuned axes), the uncovered-disc search uses ||H - H_0|| estimated
+  // without kappa(V) (a heuristic radius).
+  const double radius_for_search =
+      provable ? s.inclusion_radius : perturbation_estimate(model, tuned);
+
+  struct Pair {
+    cd gamma;
+    Eigen::VectorXcd x;
+  };
+  std::vector<Pair> pairs;
+  std::vector<double> radii;
+  auto by_stability = [](const Pair& a, const Pair& b) {
+    const ComplexFrequency fa = frequency_from_gamma(a.gamma), fb = frequency_from_gamma(b.gamma);
+    if (fa.mu_bar != fb.mu_bar) return fa.mu_bar > fb.mu_bar;
+    return fa.nu_bar > fb.nu_bar;
+  };
+  if (search < options.count || n < 4) {
+    s.method = LeastStableMethod::Dense;
+    Eigen::MatrixXcd h = model.to_dense(0.0);
+    for (int i = 0; i < n; ++i)
+      h.row(i) /= model.blade(i / model.dofs()).stiffness(i % model.dofs());
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(h, true);
+    if (es.info() != Eigen::Success) {
+      throw std::runtime_error("least_stable_eigen: dense eigen-solve did not converge");
+    }
+    for (int j = 0; j < n; ++j) pairs.push_back({es.eigenvalues()(j), es.eigenvectors().col(j)});
+    std::stable_sort(pairs.begin(), pairs.end(), by_stability);
+    s.inclusion_radius = 0.0;
+    s.mu_bar_bound = -std::numeric_limits<double>::infinity();
+    s.certified = true;
+  } else {
+    s.method = LeastStableMethod::ShiftInvertArnoldi;
+    const int ncv = std::min(
+        n, options.subspace > 0 ? options.subspace : std::max(2 * search + 1, search + 20));
+    const MistunedEigenOperator op(solver);
+    // Deterministic start with every component non-zero.
+    Eigen::VectorXcd start(n);
+    const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
+    for (int i = 0; i < n; ++i) start(i) = cd(z[2 * i], z[2 * i + 1]);
+    auto run_shift = [&](cd sigma) {
+      const MistunedShiftSolver shift_solver = op.shift_solver(sigma);
+      const auto apply = [&](const cd* x, cd* y) {
+        const Eigen::Map<const Eigen::VectorXcd> xin(x, n);
+        Eigen::Map<Eigen::VectorXcd>(y, n) = shift_solver.solve(xin);
+      };
+      const detail::ArpackResult res = detail::arpack_shift_invert(
+          n, search, ncv, sigma, apply, start, options.tolerance, options.max_restarts);
+      s.operator_solves += shift_solver.operator_solves();
+      s.gmres_iterations += shift_solver.gmres_iterations();
+      s.arnoldi_restarts += res.restarts;
+      double radius = 0.0;
+      for (Eigen::Index j = 0; j < res.values.size(); ++j) {
+        radius = std::max(radius, std::abs(res.values(j) - sigma));
+        bool duplicate = false;
+        for (const Pair& p : pairs) {
+          duplicate = duplicate || std::abs(p.gamma - res.values(j)) <= 1e-9 * gamma_scale;
+        }
+        if (!duplicate) pairs.push_back({res.values(j), res.vectors.col(j)});
+      }
+      radii.push_back(radius);
+      s.search_radius = std::max(s.search_radius, radius);
+    };
+    for (cd sigma : shifts) run_shift(sigma);
+    // Further shifts while a tuned inclusion disc outside every searched disc could hold an
+    // eigenvalue less stable than the count-th found (the certification test).
+    for (;;) {
+      std::stable_sort(pairs.begin(), pairs.end(), by_stability);
+      const double mu_star = static_cast<int>(pairs.size()) >= options.count
+                                 ? frequency_from_gamma(pairs[options.count - 1].gamma).mu_bar
+                                 : -std::numeric_limits<double>::infinity();
+      double worst = -std::numeric_limits<double>::infinity();
+      double best_new = -std::numeric_limits<double>::infinity();
+      cd new_center = 0.0;
+      for (const auto& t : tuned_modes) {
+        bool covered = false, explored = false;
+        for (std::size_t j = 0; j < shifts.size(); ++j) {
+          const double dist = std::abs(t.gamma - shifts[j]);
+          covered = covered || dist + radius_for_search < radii[j];
+          explored = explored || dist < radii[j];
+        }
+        if (covered) continue;
+        const double bound = max_mu_bar_on_disc(t.gamma, radius_for_search);
+        worst = std::max(worst, bound);
+        // A new shift only where nothing has been searched yet (a shift inside a searched
+        // disc would find the same eigenvalues again).
+        if (!explored && bound >= mu_star && bound > best_new) {
+          best_new = bound;
+          new_center = t.gamma;
+        }
+      }
+      s.mu_bar_bound = provable ? worst : std::numeric_limits<double>::infinity();
+      s.certified = provable && static_cast<int>(pairs.size()) >= options.count && worst < mu_star;
+      if (s.certified || !std::isfinite(best_new) ||
+          static_cast<int>(shifts.size()) >= options.max_shifts) {
+        break;
+      }
+      shifts.push_back(new_center);
+      run_shift(new_center);
+    }
+  }
+  s.found = static_cast<int>(pairs.size());
+  s.shifts = static_cast<int>(shifts.size());
+  const int keep = std::min(options.count, static_cast<int>(pairs.size()));
+  EigenResult result;
+  Eigen::VectorXcd zx(n);
+  for (int i = 0; i < keep; ++i) {
+    model.apply(pairs[i].gamma, pairs[i].x, zx);
+    s.max_residual = std::max(s.max_residual, zx.norm() / (z_scale * pairs[i].x.norm()));
+    result.modes.push_back(make_mode(model, pairs[i].gamma, pairs[i].x));
+  }
+  if (keep < options.count) s.certified = false;
+  if (summary != nullptr) *summary = s;
+  return result;
+}
+
+}  // namespace bladerow

@@ -1,0 +1,91 @@
+// The least stable eigenvalues by shift-invert Arnoldi (ARPACK) on the FFT/GMRES/KLU operator,
+// against the dense E-matrix eigen-solve: the returned mu_bar list equals the dense list's
+// head and every returned eigenvalue is a dense eigenvalue.
+#include <gtest/gtest.h>
+
+#include "bladerow/fast/least_stable_eigen.hpp"
+#include "bladerow/fast/mistuned_eigen_operator.hpp"
+#include "bladerow/operators/linear_operator.hpp"
+#include "bladerow/solvers/eigen_solve.hpp"
+#include "bladerow/solvers/physical_system.hpp"
+#include "fast_cases.hpp"
+
+namespace bladerow {
+namespace {
+
+using fasttest::Case;
+using fasttest::cd;
+using fasttest::Kind;
+
+static_assert(is_linear_operator_v<MistunedEigenOperator>,
+              "MistunedEigenOperator models LinearOperator");
+
+class LeastStableFast : public ::testing::TestWithParam<Case> {};
+
+TEST_P(LeastStableFast, MatchesTheDenseLeastStableModes) {
+  const Case c = GetParam();
+  const BladeRow row = fasttest::make_row(c.n, c.dof, c.kind, c.damped);
+  const AeroTable table = fasttest::decaying_table(c.n, 500 + c.n, 0.0);
+  LeastStableOptions options;
+  const int n = c.n * dofs_per_blade(c.dof);
+  options.count = std::min(10, std::max(1, n / 3));
+  LeastStableSummary summary;
+  const EigenResult fast = least_stable_eigen(row, table, options, &summary);
+  const EigenResult dense = eigen_e_matrix(row, table);
+  ASSERT_EQ(static_cast<int>(fast.modes.size()), options.count) << summary.BriefReport();
+  const double scale = fasttest::max_abs(fasttest::eigenvalues(dense));
+  double worst_value = 0.0, worst_mu = 0.0;
+  for (int i = 0; i < options.count; ++i) {
+    double nearest = 1e300;
+    for (const auto& m : dense.modes)
+      nearest = std::min(nearest, std::abs(m.gamma - fast.modes[i].gamma));
+    worst_value = std::max(worst_value, nearest / scale);
+    worst_mu = std::max(worst_mu,
+                        std::abs(fast.modes[i].frequency.mu_bar - dense.modes[i].frequency.mu_bar));
+  }
+  EXPECT_LE(worst_value, 1e-10) << summary.BriefReport();
+  EXPECT_LE(worst_mu, 1e-10) << summary.BriefReport();
+  EXPECT_LE(summary.max_residual, 1e-11) << summary.BriefReport();
+  RecordProperty("eigenvalue_error", fasttest::sci(worst_value));
+  RecordProperty("summary", summary.BriefReport());
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, LeastStableFast,
+                         ::testing::ValuesIn(fasttest::case_matrix(
+                             {Kind::Random, Kind::Axes, Kind::Alternating, Kind::Rogue})),
+                         fasttest::CaseName());
+
+TEST(LeastStableFast, OperatorProductAndShiftSolveMatchDensePhysical) {
+  const int n = 12;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true);
+  const AeroTable table = fasttest::decaying_table(n, 8, 0.1);
+  const PhysicalSystem p = assemble_physical(row, table);
+  const MistunedEigenOperator op(std::make_shared<const KrylovSolver>(row, table));
+  fasttest::Uniform u(3);
+  Eigen::VectorXcd x(2 * n);
+  for (int i = 0; i < 2 * n; ++i) x(i) = u.complex(1.0);
+  Eigen::VectorXcd y(2 * n);
+  op.perform_op(x, y);
+  EXPECT_LE((y - p.H * x).norm(), 1e-13 * (p.H * x).norm());
+  const cd sigma(1.1, 0.05);
+  const Eigen::VectorXcd z = op.shift_solver(sigma).solve(x);
+  Eigen::MatrixXcd shifted = p.H;
+  shifted.diagonal().array() -= sigma;
+  EXPECT_LE((shifted * z - x).norm(), 1e-11 * x.norm());
+}
+
+TEST(LeastStableFast, BadOptions) {
+  LeastStableOptions o;
+  o.count = 0;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  o.count = 5;
+  o.search = 3;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  const BladeRow row = fasttest::make_row(4, DofModel::TorsionOnly, Kind::Random, true);
+  LeastStableOptions big;
+  big.count = 5;
+  EXPECT_THROW(least_stable_eigen(row, fasttest::decaying_table(4, 1), big), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bladerow
