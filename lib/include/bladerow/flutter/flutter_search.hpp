@@ -1,0 +1,99 @@
+#pragma once
+// Flutter search (Kaza & Kielb 1981, sec. III): the reduced frequencies k_F in [k_min, k_max]
+// where a tracked eigenvalue branch crosses mu_bar = 0 (eq. 12), each refined to
+// |mu_bar| <= mu_tolerance, and the critical one: the onset crossing (stable -> unstable as
+// the speed rises, crossing_direction in flutter_status.hpp) with the lowest flutter speed
+//   V_F / (b omega0) = nu_bar_F / k_F                                            (13)
+//
+// Method.
+//  1. Root locus over the k range (root_locus.hpp): one aerodynamic table and one
+//     eigen-solve per k, every branch tracked by continuity, adaptive step halving where the
+//     branch matching is ambiguous.
+//  2. Every interval of the locus where a branch's mu_bar changes sign (mu_bar <= 0 at one end,
+//     > 0 at the other) is a bracket.
+//  3. Each bracket is refined by Brent's method (inverse quadratic interpolation / secant,
+//     safeguarded by bisection, the bracket kept at every step) on f(k) = mu_bar of the
+//     tracked branch. At a trial k the eigenproblem is solved again and the branch is followed
+//     by continuity from the current bracket: the eigenvalue nearest the linear interpolation
+//     of the branch between the bracket ends, tie-broken by the overlap with the nearer end's
+//     mode (branch_tracking.hpp's cost and ambiguity rule).
+//  4. No crossing is a result ("stable over k in [..]", FlutterStatus), not an error.
+// Note the k-method's meaning of the result: the aerodynamics is exact only at mu_bar = 0, so
+// only the crossings are physical; mu_bar elsewhere is the usual k-method damping indicator.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bladerow/aero/cascade_geometry.hpp"
+#include "bladerow/aero/whitehead.hpp"
+#include "bladerow/flutter/aero_cache.hpp"
+#include "bladerow/flutter/flutter_crossing.hpp"
+#include "bladerow/flutter/flutter_status.hpp"
+#include "bladerow/flutter/root_locus.hpp"
+#include "bladerow/structure/blade_row.hpp"
+
+namespace bladerow {
+
+struct FlutterOptions {
+  RootLocusOptions locus;       ///< k range, grid, tracking, eigen-solver
+  double mu_tolerance = 1e-10;  ///< |mu_bar| at a refined crossing, > 0
+  int max_iterations = 60;      ///< Brent iterations per crossing, >= 1
+  int dominant_phases = 4;      ///< waves reported per crossing mode, >= 1
+  /// Refine every bracket (true) or only the onset bracket of lowest estimated speed (false;
+  /// the others are then reported at their linear estimate, converged = false).
+  bool refine_all = true;
+  bool keep_locus = false;  ///< return the root locus in FlutterSummary::locus
+
+  /// False (and a message naming the field and its range) when a field is out of range.
+  bool IsValid(std::string* error) const;
+  /// Throws std::invalid_argument with IsValid's message.
+  void validate() const;
+};
+
+struct FlutterSummary {
+  FlutterStatus status = FlutterStatus::StableOverRange;
+  double k_min = 0.0, k_max = 0.0;  ///< the searched range
+  int blades = 0;
+  int branches = 0;
+
+  /// Every crossing found, by flutter speed ascending.
+  std::vector<FlutterCrossing> crossings;
+  /// Index into crossings of the critical (lowest-speed onset) crossing; empty if none.
+  std::optional<int> critical_index;
+  /// Branches with mu_bar > 0 at k_max (the low-speed end).
+  std::vector<int> unstable_at_k_max;
+
+  int locus_points = 0;      ///< k values in the traced locus
+  int eigen_solves = 0;      ///< locus + refinement
+  int aero_evaluations = 0;  ///< tables computed during this call (cache misses)
+  int ambiguous_steps = 0;   ///< locus steps accepted while ambiguous
+  double eigen_seconds = 0.0, aero_seconds = 0.0, total_seconds = 0.0;
+  std::string eigen_solver;  ///< EigenStrategy::name
+
+  std::optional<RootLocus> locus;  ///< with FlutterOptions::keep_locus
+
+  /// The critical crossing, or nullptr.
+  const FlutterCrossing* critical() const {
+    return critical_index ? &crossings[static_cast<std::size_t>(*critical_index)] : nullptr;
+  }
+  /// V_F/(b omega0) of the critical crossing; throws std::logic_error when there is none.
+  double flutter_speed() const;
+
+  /// One line: the status and, with flutter, k_F, nu_F, V_F/(b omega0) and the mode.
+  std::string BriefReport() const;
+  /// Several lines: the brief report, every crossing, the cost.
+  std::string FullReport() const;
+};
+
+/// The search described above, with tables from `aero` (computed once per k, kept for later
+/// calls). Throws std::invalid_argument for invalid options or row, std::runtime_error when
+/// the eigen-solver fails.
+FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero,
+                            const FlutterOptions& options = {});
+
+/// The same with Whitehead's theory for `geometry`, tables about blade 0's elastic axis.
+FlutterSummary find_flutter(const BladeRow& row, const CascadeGeometry& geometry,
+                            const FlutterOptions& options = {},
+                            const AeroOptions& aero_options = {});
+
+}  // namespace bladerow

@@ -1,0 +1,153 @@
+#include "flutter/crossing_refinement.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "flutter/branch_matching.hpp"
+
+namespace bladerow::detail {
+
+namespace {
+
+using cd = std::complex<double>;
+
+/// The branch at trial k, followed by continuity from the bracket [p, q] (k between them):
+/// predicted eigenvalue = linear interpolation of the ends, reference mode = the nearer end's.
+BranchSample follow(const BladeRow& row, AeroCache& aero, const RootLocusOptions& options, double k,
+                    const BranchSample& p, const BranchSample& q, int expected_modes,
+                    SolveCounters& counters, bool& ambiguous) {
+  ModeSet set = solve_modes(row, aero, options.eigen, k, expected_modes, counters);
+  const double t = (k - p.k) / (q.k - p.k);
+  const cd predicted = p.gamma + t * (q.gamma - p.gamma);
+  const BranchSample& nearer = std::abs(k - p.k) <= std::abs(k - q.k) ? p : q;
+  const SingleMatch m = match_one(predicted, nearer.vector, set, options.tracking);
+  ambiguous = m.ambiguous;
+  return sample_of(set, m.index);
+}
+
+FlutterCrossing from_sample(const BranchSample& s) {
+  FlutterCrossing c;
+  c.k = s.k;
+  c.gamma = s.gamma;
+  c.mu_bar = s.mode.frequency.mu_bar;
+  c.nu_bar = s.mode.frequency.nu_bar;
+  c.speed = c.nu_bar / c.k;  // eq. (13)
+  c.mode = s.mode;
+  return c;
+}
+
+}  // namespace
+
+BranchSample sample_of(const ModeSet& set, int b) {
+  BranchSample s;
+  s.k = set.k;
+  s.gamma = set.gamma[static_cast<std::size_t>(b)];
+  s.vector = set.vectors.col(b);
+  s.mode = set.modes[static_cast<std::size_t>(b)];
+  return s;
+}
+
+FlutterCrossing refine_crossing(const BladeRow& row, AeroCache& aero,
+                                const RootLocusOptions& options, BranchSample lo, BranchSample hi,
+                                int expected_modes, double mu_tolerance, int max_iterations,
+                                SolveCounters& counters) {
+  const double bracket_lo = lo.k, bracket_hi = hi.k;
+  // Brent (1973), "zero": b is the best point, c the contrapoint (f(b) f(c) < 0 in the sense
+  // of the classes <= 0 / > 0), a the previous b; d the last step and e the one before.
+  BranchSample b = std::move(hi), c = std::move(lo);
+  BranchSample a = c;
+  auto positive = [](double f) { return f > 0.0; };
+  double fa = a.mu_bar(), fb = b.mu_bar(), fc = c.mu_bar();
+  double d = b.k - a.k, e = d;
+  int iterations = 0, ambiguous = 0;
+  const double eps = std::numeric_limits<double>::epsilon();
+  while (true) {
+    if (positive(fb) == positive(fc)) {
+      c = a;
+      fc = fa;
+      d = e = b.k - a.k;
+    }
+    if (std::abs(fc) < std::abs(fb)) {
+      a = b;
+      fa = fb;
+      b = c;
+      fb = fc;
+      c = a;
+      fc = fa;
+    }
+    const double tol = 2.0 * eps * std::abs(b.k);
+    const double m = 0.5 * (c.k - b.k);
+    if (std::abs(fb) <= mu_tolerance || std::abs(m) <= tol || iterations >= max_iterations) break;
+    if (std::abs(e) >= tol && std::abs(fa) > std::abs(fb)) {
+      // Secant (a == c) or inverse quadratic interpolation through a, b, c.
+      double p, q;
+      const double s = fb / fa;
+      if (a.k == c.k) {
+        p = 2.0 * m * s;
+        q = 1.0 - s;
+      } else {
+        const double qa = fa / fc, r = fb / fc;
+        p = s * (2.0 * m * qa * (qa - r) - (b.k - a.k) * (r - 1.0));
+        q = (qa - 1.0) * (r - 1.0) * (s - 1.0);
+      }
+      if (p > 0.0) {
+        q = -q;
+      } else {
+        p = -p;
+      }
+      if (2.0 * p < std::min(3.0 * m * q - std::abs(tol * q), std::abs(e * q))) {
+        e = d;
+        d = p / q;
+      } else {
+        d = m;  // interpolation rejected: bisect
+        e = m;
+      }
+    } else {
+      d = m;
+      e = m;
+    }
+    const double k_next = b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol));
+    bool was_ambiguous = false;
+    BranchSample next =
+        follow(row, aero, options, k_next, b, c, expected_modes, counters, was_ambiguous);
+    ++iterations;
+    if (was_ambiguous) ++ambiguous;
+    a = std::move(b);
+    fa = fb;
+    b = std::move(next);
+    fb = b.mu_bar();
+  }
+  FlutterCrossing crossing = from_sample(b);
+  crossing.bracket_lo = bracket_lo;
+  crossing.bracket_hi = bracket_hi;
+  crossing.iterations = iterations;
+  crossing.ambiguous_matches = ambiguous;
+  crossing.converged = std::abs(fb) <= mu_tolerance;
+  // Slope from the last two iterates (the closest pair), else from the bracket.
+  const bool have_previous = a.k != b.k && std::isfinite(fa);
+  const double slope = have_previous ? (fa - fb) / (a.k - b.k) : (fc - fb) / (c.k - b.k);
+  crossing.k_uncertainty =
+      slope != 0.0 && std::isfinite(slope) ? std::abs(fb / slope) : std::abs(c.k - b.k);
+  return crossing;
+}
+
+FlutterCrossing estimate_crossing(const BranchSample& lo, const BranchSample& hi) {
+  const double f0 = lo.mu_bar(), f1 = hi.mu_bar();
+  const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
+  const BranchSample& nearer = t <= 0.5 ? lo : hi;
+  FlutterCrossing c = from_sample(nearer);
+  c.k = lo.k + t * (hi.k - lo.k);
+  c.gamma = lo.gamma + t * (hi.gamma - lo.gamma);
+  c.mu_bar = 0.0;
+  c.nu_bar = lo.mode.frequency.nu_bar + t * (hi.mode.frequency.nu_bar - lo.mode.frequency.nu_bar);
+  c.speed = c.nu_bar / c.k;
+  c.bracket_lo = lo.k;
+  c.bracket_hi = hi.k;
+  c.k_uncertainty = 0.5 * std::abs(hi.k - lo.k);
+  c.converged = false;
+  return c;
+}
+
+}  // namespace bladerow::detail

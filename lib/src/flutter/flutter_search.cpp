@@ -1,0 +1,178 @@
+#include "bladerow/flutter/flutter_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "flutter/crossing_refinement.hpp"
+#include "flutter/tracker.hpp"
+#include "structure/validation.hpp"
+
+namespace bladerow {
+
+bool FlutterOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& message) {
+    if (error) *error = "FlutterOptions: " + message;
+    return false;
+  };
+  std::string locus_error;
+  if (!locus.IsValid(&locus_error)) return fail("locus: " + locus_error);
+  if (!std::isfinite(mu_tolerance) || !(mu_tolerance > 0.0)) {
+    return fail("mu_tolerance must be finite and > 0 (got " + detail::format_value(mu_tolerance) +
+                ")");
+  }
+  if (max_iterations < 1) {
+    return fail("max_iterations must be >= 1 (got " + std::to_string(max_iterations) + ")");
+  }
+  if (dominant_phases < 1) {
+    return fail("dominant_phases must be >= 1 (got " + std::to_string(dominant_phases) + ")");
+  }
+  return true;
+}
+
+void FlutterOptions::validate() const {
+  std::string error;
+  if (!IsValid(&error)) throw std::invalid_argument(error);
+}
+
+double FlutterSummary::flutter_speed() const {
+  const FlutterCrossing* c = critical();
+  if (!c) {
+    throw std::logic_error("FlutterSummary::flutter_speed: no flutter crossing (status " +
+                           ToString(status) + ")");
+  }
+  return c->speed;
+}
+
+namespace {
+
+struct Bracket {
+  int branch;
+  detail::BranchSample lo, hi;  // lower and higher k
+};
+
+std::vector<PhaseContent> dominant_phases(const Eigenmode& mode, int count) {
+  const int n = static_cast<int>(mode.wave_content.size());
+  std::vector<PhaseContent> all;
+  all.reserve(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r) {
+    all.push_back(PhaseContent{r, 360.0 * r / n, mode.wave_content(r)});
+  }
+  std::stable_sort(all.begin(), all.end(), [](const PhaseContent& x, const PhaseContent& y) {
+    return x.content > y.content;
+  });
+  // Waves at rounding level (e.g. every r but one of a tuned mode) are not reported.
+  const double floor = all.empty() ? 0.0 : 1e-8 * all.front().content;
+  std::size_t keep = 0;
+  while (keep < all.size() && keep < static_cast<std::size_t>(count) && all[keep].content > floor) {
+    ++keep;
+  }
+  all.resize(keep);
+  return all;
+}
+
+}  // namespace
+
+FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterOptions& options) {
+  options.validate();
+  row.validate();
+  const auto start = std::chrono::steady_clock::now();
+  const int aero_evaluations = aero.evaluations();
+  const double aero_seconds = aero.seconds();
+  detail::SolveCounters counters;
+
+  // 1-2. Locus and brackets: a branch whose mu_bar changes class (<= 0 / > 0) over a step.
+  std::vector<Bracket> brackets;
+  auto on_step = [&](const detail::ModeSet& higher, const detail::ModeSet& lower) {
+    for (int b = 0; b < higher.size(); ++b) {
+      const bool up = higher.modes[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0;
+      const bool down = lower.modes[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0;
+      if (up != down) {
+        brackets.push_back(Bracket{b, detail::sample_of(lower, b), detail::sample_of(higher, b)});
+      }
+    }
+  };
+  RootLocus locus = detail::trace_locus(row, aero, options.locus, on_step, counters);
+
+  FlutterSummary summary;
+  summary.k_min = options.locus.k_min;
+  summary.k_max = options.locus.k_max;
+  summary.blades = row.size();
+  summary.branches = locus.branches;
+  summary.locus_points = static_cast<int>(locus.k.size());
+  summary.ambiguous_steps = locus.ambiguous_steps;
+  summary.eigen_solver = options.locus.eigen.name;
+  for (int b = 0; b < locus.branches; ++b) {
+    if (locus.points.back()[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0) {
+      summary.unstable_at_k_max.push_back(b);
+    }
+  }
+
+  // 3. Refinement. Onset: unstable at the lower k (the higher speed).
+  auto direction_of = [](const Bracket& br) {
+    return br.lo.mu_bar() > 0.0 ? CrossingDirection::Onset : CrossingDirection::Recovery;
+  };
+  double lowest_onset_estimate = std::numeric_limits<double>::infinity();
+  for (const Bracket& br : brackets) {
+    if (direction_of(br) == CrossingDirection::Onset) {
+      lowest_onset_estimate =
+          std::min(lowest_onset_estimate, detail::estimate_crossing(br.lo, br.hi).speed);
+    }
+  }
+  for (const Bracket& br : brackets) {
+    const CrossingDirection direction = direction_of(br);
+    FlutterCrossing crossing = detail::estimate_crossing(br.lo, br.hi);
+    // Without refine_all: only onset brackets whose estimate is within 10 % of the lowest.
+    const bool refine = options.refine_all || (direction == CrossingDirection::Onset &&
+                                               crossing.speed <= 1.1 * lowest_onset_estimate);
+    if (refine) {
+      crossing = detail::refine_crossing(row, aero, options.locus, br.lo, br.hi, locus.branches,
+                                         options.mu_tolerance, options.max_iterations, counters);
+    }
+    crossing.branch = br.branch;
+    crossing.direction = direction;
+    crossing.dominant_phases = dominant_phases(crossing.mode, options.dominant_phases);
+    summary.crossings.push_back(std::move(crossing));
+  }
+  std::stable_sort(
+      summary.crossings.begin(), summary.crossings.end(),
+      [](const FlutterCrossing& x, const FlutterCrossing& y) { return x.speed < y.speed; });
+  for (std::size_t i = 0; i < summary.crossings.size(); ++i) {
+    if (summary.crossings[i].direction == CrossingDirection::Onset) {
+      summary.critical_index = static_cast<int>(i);
+      break;
+    }
+  }
+
+  // 4. Status (flutter_status.hpp).
+  if (summary.crossings.empty()) {
+    summary.status = summary.unstable_at_k_max.empty() ? FlutterStatus::StableOverRange
+                                                       : FlutterStatus::UnstableOverRange;
+  } else if (!summary.unstable_at_k_max.empty() || !summary.critical_index) {
+    summary.status = FlutterStatus::UnstableAtKMax;
+  } else {
+    summary.status =
+        summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
+  }
+
+  summary.eigen_solves = counters.eigen_solves;
+  summary.eigen_seconds = counters.eigen_seconds;
+  summary.aero_evaluations = aero.evaluations() - aero_evaluations;
+  summary.aero_seconds = aero.seconds() - aero_seconds;
+  summary.total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.keep_locus) summary.locus = std::move(locus);
+  return summary;
+}
+
+FlutterSummary find_flutter(const BladeRow& row, const CascadeGeometry& geometry,
+                            const FlutterOptions& options, const AeroOptions& aero_options) {
+  row.validate();
+  AeroCache aero(geometry, row.size(), row.blades.front().a, aero_options);
+  return find_flutter(row, aero, options);
+}
+
+}  // namespace bladerow

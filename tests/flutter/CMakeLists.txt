@@ -1,0 +1,9 @@
+bladerow_add_test(test_flutter
+  test_assignment.cpp
+  test_k_grid.cpp
+  test_flutter_options.cpp
+  test_isolated_flutter.cpp
+  test_tracking.cpp
+  test_flutter_status.cpp
+  test_solvers_agree.cpp
+  test_rotor12_flutter.cpp)
