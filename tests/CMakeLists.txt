@@ -7,7 +7,7 @@ function(bladerow_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE bladerow::bladerow GTest::gtest_main bladerow_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/lib/src ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 endfunction()
 
 # Each folder owns its CMakeLists.txt.
