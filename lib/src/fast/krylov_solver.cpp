@@ -66,20 +66,21 @@ KrylovSolver::KrylovSolver(const BladeRow& row, const AeroTable& table,
                            const KrylovOptions& options)
     : options_((options.validate(), options)),
       model_(row, table, options.planning),
-      truncated_(model_, options.neighbours) {}
+      truncated_(model_, options.neighbours),
+      waves_(std::make_shared<const detail::WaveTransform>(model_.blades(), model_.dof())) {}
 
 KrylovFactor KrylovSolver::factor(std::complex<double> gamma) const {
   return KrylovFactor(&model_, truncated_.factorize(gamma), &options_, options_.neighbours);
 }
 
 namespace {
-ForcedResponse make_response(const RowImpedance& model, double omega_ratio,
-                             const Eigen::VectorXcd& x) {
+ForcedResponse make_response(const RowImpedance& model, const detail::WaveTransform& waves,
+                             double omega_ratio, const Eigen::VectorXcd& x) {
   ForcedResponse out;
   out.omega_ratio = omega_ratio;
   out.gamma = gamma_from_omega_ratio(omega_ratio);
   out.blades = detail::unstack(x, model.blades(), model.dof());
-  out.waves = detail::waves_of(x, model.blades(), model.dof());
+  out.waves = waves.waves(x);
   return out;
 }
 }  // namespace
@@ -91,7 +92,7 @@ ForcedResponse KrylovSolver::response(const WakeExcitation& excitation, double o
   Eigen::VectorXcd x;
   const KrylovSummary s = factor(gamma).solve(f, x);
   if (summary != nullptr) *summary = s;
-  return make_response(model_, omega_ratio, x);
+  return make_response(model_, *waves_, omega_ratio, x);
 }
 
 std::vector<ForcedResponse> KrylovSolver::sweep(const WakeExcitation& excitation,
@@ -105,7 +106,7 @@ std::vector<ForcedResponse> KrylovSolver::sweep(const WakeExcitation& excitation
   for (double w : omega_ratios) {
     const KrylovSummary s = factor(gamma_from_omega_ratio(w)).solve(f, x);
     if (summaries != nullptr) summaries->push_back(s);
-    out.push_back(make_response(model_, w, x));
+    out.push_back(make_response(model_, *waves_, w, x));
   }
   return out;
 }
@@ -121,7 +122,7 @@ ForcedResponse KrylovSolver::truncated_response(const WakeExcitation& excitation
     model_.apply(gamma, x, zx);
     *relative_residual = (zx - f).norm() / f.norm();
   }
-  return make_response(model_, omega_ratio, x);
+  return make_response(model_, *waves_, omega_ratio, x);
 }
 
 }  // namespace bladerow

@@ -47,3 +47,19 @@ Eigen::MatrixXcd waves_of(const Eigen::VectorXcd& x, int n, DofModel dof) {
 }
 
 }  // namespace bladerow::detail
+
+namespace bladerow::detail {
+
+WaveTransform::WaveTransform(int n, DofModel dof)
+    : n_(n), dof_(dof), engine_(std::make_unique<FftEngine>(n, dofs_per_blade(dof))) {}
+
+WaveTransform::~WaveTransform() = default;
+
+Eigen::MatrixXcd WaveTransform::waves(const Eigen::VectorXcd& x) const {
+  Eigen::VectorXcd y(x.size());
+  engine_->forward(x.data(), y.data());
+  y /= static_cast<double>(n_);
+  return unstack(y, n_, dof_);
+}
+
+}  // namespace bladerow::detail

@@ -35,6 +35,7 @@ WoodburySolver::WoodburySolver(const BladeRow& row, const AeroTable& table,
     : model_(row, table), tuned_(model_, pick_reference(row, options)) {
   const BladeProperties reference = pick_reference(row, options);
   plans_ = std::make_shared<const detail::GreenPlans>(model_.blades(), model_.dofs());
+  waves_ = std::make_shared<const detail::WaveTransform>(model_.blades(), model_.dof());
   for (int s : mistuned_blades(row, reference)) {
     const Eigen::MatrixXcd dm = model_.blade(s).mass - tuned_.reference().mass;
     const Eigen::VectorXcd dk = model_.blade(s).stiffness - tuned_.reference().stiffness;
@@ -140,7 +141,7 @@ ForcedResponse WoodburySolver::response(const WakeExcitation& excitation,
   out.gamma = gamma_from_omega_ratio(omega_ratio);
   const Eigen::VectorXcd x = solve_impl(out.gamma, nullptr, &excitation);
   out.blades = detail::unstack(x, model_.blades(), model_.dof());
-  out.waves = detail::waves_of(x, model_.blades(), model_.dof());
+  out.waves = waves_->waves(x);
   return out;
 }
 

@@ -15,6 +15,7 @@
 // whose error is reported as the exact residual ||Z x_q + F|| / ||F||.
 #include <Eigen/Core>
 #include <complex>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@
 #include "bladerow/solvers/forced_response.hpp"
 
 namespace bladerow {
+
+namespace detail {
+class WaveTransform;
+}
 
 struct KrylovOptions {
   int neighbours = 2;  ///< q, >= 0: aerodynamic blocks kept each side in the preconditioner
@@ -89,6 +94,7 @@ class KrylovSolver {
   KrylovOptions options_;
   RowImpedance model_;
   TruncatedImpedance truncated_;
+  std::shared_ptr<const detail::WaveTransform> waves_;
 };
 
 }  // namespace bladerow

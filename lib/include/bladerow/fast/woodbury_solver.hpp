@@ -31,7 +31,8 @@ namespace bladerow {
 
 namespace detail {
 struct GreenPlans;
-}
+class WaveTransform;
+}  // namespace detail
 
 struct WoodburyOptions {
   /// The tuned reference blade; unset: most_common_blade(row) (mistuned_set.hpp).
@@ -72,6 +73,7 @@ class WoodburySolver {
   RowImpedance model_;
   TunedSymbol tuned_;
   std::shared_ptr<const detail::GreenPlans> plans_;
+  std::shared_ptr<const detail::WaveTransform> waves_;
   std::vector<int> set_;
   std::vector<Eigen::MatrixXcd> d_mass_;       // M_s - M_0, s in set
   std::vector<Eigen::VectorXcd> d_stiffness_;  // diag(K_s - K_0), s in set
