@@ -1,8 +1,12 @@
 // The flutter speed does not depend on the eigen back-end: the tuned per-r solver and both
-// dense formulations agree on Rotor 12, tuned and randomly mistuned; and (d) the dense-vs-fast
-// check, which waits for a fast eigen-solver.
+// dense formulations agree on Rotor 12, tuned and randomly mistuned; and (d) dense vs fast.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "bladerow/fast/secular_eigen.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "flutter/rotor12_case.hpp"
@@ -53,11 +57,68 @@ TEST(SolversAgree, RandomlyMistunedRowBothFormulations) {
   RecordProperty("V_F", std::to_string(e.flutter_speed()));
 }
 
-TEST(SolversAgree, DenseVersusFast) {
-  GTEST_SKIP() << "No fast eigen-solver yet: lib/include/bladerow/fast/ (issue 4) offers the "
-                  "FFT block-circulant operator and the row impedance, but no eigen strategy. "
-                  "Plug one in as an EigenStrategy and compare flutter speeds here to 1e-8.";
+// (d) The fast all-eigenvalue solver (fast/secular_eigen.hpp: Aberth iteration on the
+// Woodbury determinant, issue 4) plugged in as an EigenStrategy: the flutter speed equals the
+// dense one to 1e-8 for a rogue blade (m = 1 mistuned blade) and for alternating mistuning
+// (m = N/2), torsion-only and coupled.
+EigenStrategy secular_strategy() {
+  return {"fast-secular", [](const BladeRow& row, const AeroTable& table) {
+            SecularEigenSummary summary;
+            EigenResult result = eigen_secular(row, table, {}, &summary);
+            if (!summary.complete) {
+              throw std::runtime_error("secular eigen-solve incomplete: " + summary.BriefReport());
+            }
+            return result;
+          }};
 }
+
+struct FastCase {
+  const char* name;
+  DofModel dof;
+  MistuningKind kind;
+  double level, k_min, k_max;
+};
+
+class DenseVersusFast : public ::testing::TestWithParam<FastCase> {};
+
+TEST_P(DenseVersusFast, FlutterSpeedsAgree) {
+  const FastCase c = GetParam();
+  MistuningSpec spec;
+  spec.kind = c.kind;
+  spec.level = c.level;
+  spec.blade = 17;
+  const BladeRow row = apply_mistuning(r12::row(c.dof), spec);
+  FlutterOptions o;
+  o.locus.k_min = c.k_min;
+  o.locus.k_max = c.k_max;
+  o.locus.k_points = 5;
+  o.mu_tolerance = 1e-13;
+  o.refine_all = false;
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+  const FlutterSummary dense = find_flutter(row, rotor12_aero(), o);
+  o.locus.eigen = secular_strategy();
+  const FlutterSummary fast = find_flutter(row, rotor12_aero(), o);
+  ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
+  ASSERT_EQ(fast.status, FlutterStatus::Flutter) << fast.FullReport();
+  EXPECT_NEAR(fast.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8)
+      << dense.BriefReport() << "\n"
+      << fast.BriefReport();
+  EXPECT_EQ(fast.critical()->dominant_phases.front().r,
+            dense.critical()->dominant_phases.front().r);
+  const double rel = std::abs(fast.flutter_speed() / dense.flutter_speed() - 1.0);
+  std::printf("[ DenseVsFast ] %s: V_F dense %.12f, fast %.12f, relative difference %.1e\n", c.name,
+              dense.flutter_speed(), fast.flutter_speed(), rel);
+  RecordProperty("V_F_relative_difference", std::to_string(rel));
+}
+
+INSTANTIATE_TEST_SUITE_P(Rotor12, DenseVersusFast,
+                         ::testing::Values(FastCase{"TorsionRogueBlade", DofModel::TorsionOnly,
+                                                    MistuningKind::RogueBlade, 0.03, 0.9, 1.2},
+                                           FastCase{"TorsionAlternating1pc", DofModel::TorsionOnly,
+                                                    MistuningKind::Alternating, 0.01, 0.6, 0.7},
+                                           FastCase{"CoupledRogueBlade", DofModel::Coupled,
+                                                    MistuningKind::RogueBlade, 0.03, 0.9, 1.2}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace bladerow
