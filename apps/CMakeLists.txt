@@ -5,5 +5,11 @@
 file(GLOB BLADEROW_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(bladerow_cli ${BLADEROW_CLI_SOURCES})
 set_target_properties(bladerow_cli PROPERTIES OUTPUT_NAME bladerow)
-target_link_libraries(bladerow_cli PRIVATE bladerow::bladerow bladerow_warnings)
+# Case files are TOML, read with toml++ (Debian: libtomlplusplus-dev).
+find_package(tomlplusplus 3 REQUIRED)
+target_link_libraries(bladerow_cli PRIVATE bladerow::bladerow bladerow_warnings tomlplusplus::tomlplusplus)
+target_compile_definitions(bladerow_cli PRIVATE
+  BLADEROW_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_results.py")
+include(GNUInstallDirs)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_results.py DESTINATION ${CMAKE_INSTALL_DATADIR}/bladerow)
 install(TARGETS bladerow_cli)  # RUNTIME goes to the default bin/

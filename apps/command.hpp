@@ -30,5 +30,8 @@ struct Command {
 const std::vector<Command>& commands();
 
 int run_aero(const std::vector<std::string>& args, std::ostream& out);
+int run_run(const std::vector<std::string>& args, std::ostream& out);
+int run_validate(const std::vector<std::string>& args, std::ostream& out);
+int run_plot(const std::vector<std::string>& args, std::ostream& out);
 
 }  // namespace bladerow::cli

@@ -6,3 +6,9 @@ endif()
 bladerow_add_test(test_cli test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>")
 add_dependencies(test_cli bladerow_cli)
+
+# bladerow run / validate / plot: the examples and small cases against the library, bad case files.
+bladerow_add_test(test_cli_run test_cli_run.cpp)
+target_compile_definitions(test_cli_run PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
+                                                BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_run bladerow_cli)

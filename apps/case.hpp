@@ -1,0 +1,147 @@
+#pragma once
+// A bladerow case: what one TOML case file describes (docs/app.md is the user's reference).
+//
+// A case is a tuned blade, a row (N, geometry, DOFs), zero or more mistunings applied in order,
+// and the analyses to run. A file may also list `variants`: each one overlays some fields on
+// the base case (tables merge key by key, arrays and values replace) and is run as a separate
+// row, into its own sub-folder of the result directory. Everything here has been validated by
+// read_case() (case_reader.hpp): the runner never sees an inadmissible value.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bladerow/aero/cascade_geometry.hpp"
+#include "bladerow/aero/whitehead.hpp"
+#include "bladerow/structure/blade_properties.hpp"
+#include "bladerow/structure/blade_row.hpp"
+#include "bladerow/structure/dof_model.hpp"
+#include "bladerow/structure/mistuning.hpp"
+
+namespace bladerow::cli {
+
+/// How the eigen- and response problems are solved (results.json records what was used).
+///  * Automatic: the tuned per-r blocks when the row is tuned, else the dense E-matrix form.
+///  * EMatrix / Physical: the two dense formulations (solvers/formulation.hpp), always.
+///  * Tuned: the per-r blocks; only for a tuned row (validated).
+enum class SolverMethod { Automatic, EMatrix, Physical, Tuned };
+/// "automatic", "e-matrix", "physical", "tuned".
+std::string ToString(SolverMethod method);
+
+/// The k range of a root locus or a flutter search (flutter/k_grid.hpp).
+struct KRange {
+  double k_min = 0.0;
+  double k_max = 0.0;
+  int k_points = 40;
+  bool logarithmic = true;
+};
+
+/// `modes`: every eigenvalue and mode shape at each k.
+struct ModesAnalysis {
+  std::vector<double> k;
+};
+
+/// `rootlocus`: every eigenvalue branch over a k range, tracked.
+struct RootLocusAnalysis {
+  KRange range;
+};
+
+/// `flutter`: the flutter search of the case's row.
+struct FlutterAnalysis {
+  KRange range;
+};
+
+/// `response`: wake forced response in each engine order at one k (k-method).
+struct ResponseAnalysis {
+  double k = 0.0;
+  std::vector<int> engine_orders;
+  double omega_min = 0.0, omega_max = 0.0;
+  int points = 201;     ///< uniform grid, both ends included
+  bool refine = true;   ///< add points around every resonance inside the range
+  double wake_amplitude = 1.0;  ///< w/V
+};
+
+/// What a `sweep` varies. Blade fields apply to the tuned blade before the mistuning.
+enum class SweepParameter {
+  MistuningLevel,  ///< `level` of the case's (single) generated mistuning
+  Damping,         ///< zeta_h = zeta_alpha = value
+  ZetaH,
+  ZetaAlpha,
+  ElasticAxis,     ///< a = value, c.g. and inertia about it fixed (flutter_sweep.hpp)
+  OmegaH,          ///< omega_h / omega0 = value
+  Mu,
+};
+/// "mistuning-level", "damping", "zeta_h", "zeta_alpha", "elastic-axis", "omega_h", "mu".
+std::string ToString(SweepParameter parameter);
+const std::vector<std::string>& sweep_parameter_names();
+
+/// `sweep`: a flutter search for every value of one parameter.
+struct SweepAnalysis {
+  SweepParameter parameter = SweepParameter::MistuningLevel;
+  std::vector<double> values;
+  KRange range;
+};
+
+/// One mistuning, applied to the row built so far.
+struct Mistuning {
+  MistuningSpec spec;        ///< generated kinds, or Explicit with spec.values
+  /// Explicit from a per-blade table: every (field, N values) pair read from the CSV file.
+  std::vector<std::pair<BladeField, std::vector<double>>> table;
+  std::string file;          ///< the CSV file (resolved path), if any
+};
+
+/// One fully resolved row to run: the base case, or base + one variant.
+struct RunSpec {
+  std::string name;   ///< "" for the base case (results at the top of the directory)
+  std::string label;  ///< legend text for plots (defaults to the name)
+
+  int blades = 0;
+  CascadeGeometry geometry;  ///< stagger in radians
+  double stagger_deg = 0.0;
+  DofModel dof = DofModel::Coupled;
+  std::optional<double> omega0;
+  BladeProperties blade;  ///< the tuned blade
+  std::vector<Mistuning> mistuning;
+  AeroOptions aero;
+  SolverMethod solver = SolverMethod::Automatic;
+
+  std::optional<ModesAnalysis> modes;
+  std::optional<RootLocusAnalysis> rootlocus;
+  std::optional<FlutterAnalysis> flutter;
+  std::optional<ResponseAnalysis> response;
+  std::optional<SweepAnalysis> sweep;
+};
+
+struct Case {
+  std::string path;    ///< as given on the command line
+  std::string text;    ///< the file's contents (recorded in results.json)
+  std::string title;
+  std::string description;
+  std::vector<RunSpec> runs;  ///< the base case alone, or one per variant
+  bool has_variants = false;
+};
+
+/// The row of a run: tuned blade x N, then every mistuning in order (validated by the library).
+BladeRow build_row(const RunSpec& run);
+/// The same with the tuned blade replaced (sweeps).
+BladeRow build_row(const RunSpec& run, const BladeProperties& tuned_blade);
+/// The tuned row (no mistuning) with the reference frequency of the case.
+BladeRow build_tuned_row(const RunSpec& run);
+
+/// The one generated mistuning (alternating, random-normal, rogue-blade) of the run, the one a
+/// `mistuning-level` sweep varies; -1 when there is none or more than one.
+int swept_mistuning_index(const RunSpec& run);
+/// The row a sweep builds for `value` of `parameter`:
+///  * mistuning-level: that mistuning's level = value;
+///  * damping / zeta_h / zeta_alpha / mu: the tuned blade's field(s) = value;
+///  * omega_h: the tuned blade's omega_h = value * omega0 (the case's omega0, or the tuned
+///    blade's omega_alpha);
+///  * elastic-axis: the tuned blade's axis a = value with the c.g. (a + x_alpha) and the radius
+///    of gyration about the c.g. fixed: x_alpha' = x_alpha + a - value,
+///    r_alpha'^2 = r_alpha^2 - x_alpha^2 + x_alpha'^2 (parallel axes; the rule of
+///    flutter_sweep.hpp's move_elastic_axis: Rotor 12's 0.5774 at a = 0 is 0.7638 at +-0.5).
+/// The mistunings are then applied as in build_row. Throws std::invalid_argument for a row the
+/// library rejects.
+BladeRow sweep_row(const RunSpec& run, SweepParameter parameter, double value);
+
+}  // namespace bladerow::cli
