@@ -1,5 +1,5 @@
 // The Hungarian assignment against brute force over all permutations (n <= 7), and the greedy
-// pass on a matrix where it is optimal.
+// candidate-pair pass on a matrix where it is optimal.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -57,8 +57,15 @@ TEST(Assignment, GreedyTakesClearlySeparatedMinima) {
   Eigen::MatrixXd c = Eigen::MatrixXd::Constant(n, n, 10.0);
   std::vector<int> want = {3, 0, 8, 1, 5, 2, 7, 4, 6};
   for (int i = 0; i < n; ++i) c(i, want[i]) = 0.1 * i;
-  EXPECT_EQ(detail::greedy_assignment(c), want);
+  std::vector<detail::CandidatePair> pairs;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) pairs.push_back({c(i, j), i, j});
+  }
+  EXPECT_EQ(detail::greedy_assignment(pairs, n, n), want);
   EXPECT_EQ(detail::hungarian_assignment(c), want);
+  // Only the diagonal candidates of a 3 x 3 problem, one of them left out: that row is -1.
+  EXPECT_EQ(detail::greedy_assignment({{0.5, 0, 0}, {0.1, 2, 2}}, 3, 3),
+            (std::vector<int>{0, -1, 2}));
 }
 
 TEST(Assignment, RejectsNonSquareOrNonFinite) {
@@ -66,7 +73,8 @@ TEST(Assignment, RejectsNonSquareOrNonFinite) {
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(2, 2);
   c(0, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(detail::hungarian_assignment(c), std::invalid_argument);
-  EXPECT_THROW(detail::greedy_assignment(c), std::invalid_argument);
+  EXPECT_THROW(detail::greedy_assignment({{NAN, 0, 0}}, 1, 1), std::invalid_argument);
+  EXPECT_THROW(detail::greedy_assignment({{1.0, 0, 3}}, 1, 1), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <stdexcept>
 
 namespace bladerow::detail {
@@ -75,23 +74,23 @@ std::vector<int> hungarian_assignment(const Eigen::MatrixXd& cost) {
   return column;
 }
 
-std::vector<int> greedy_assignment(const Eigen::MatrixXd& cost) {
-  check_square_finite(cost, "greedy_assignment");
-  const Eigen::Index n = cost.rows();
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(n * n));
-  std::iota(order.begin(), order.end(), Eigen::Index{0});
-  std::stable_sort(order.begin(), order.end(), [&](Eigen::Index x, Eigen::Index y) {
-    return cost(x % n, x / n) < cost(y % n, y / n);
-  });
-  std::vector<int> column(static_cast<std::size_t>(n), -1);
-  std::vector<char> taken(static_cast<std::size_t>(n), 0);
-  Eigen::Index matched = 0;
-  for (Eigen::Index p : order) {
-    const Eigen::Index i = p % n, j = p / n;
-    if (column[i] >= 0 || taken[j]) continue;
-    column[i] = static_cast<int>(j);
-    taken[j] = 1;
-    if (++matched == n) break;
+std::vector<int> greedy_assignment(std::vector<CandidatePair> pairs, int rows, int cols) {
+  for (const CandidatePair& p : pairs) {
+    if (!std::isfinite(p.cost) || p.row < 0 || p.row >= rows || p.col < 0 || p.col >= cols) {
+      throw std::invalid_argument(
+          "greedy_assignment: every pair needs a finite cost and indices in range");
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const CandidatePair& x, const CandidatePair& y) { return x.cost < y.cost; });
+  std::vector<int> column(static_cast<std::size_t>(rows), -1);
+  std::vector<char> taken(static_cast<std::size_t>(cols), 0);
+  int matched = 0;
+  for (const CandidatePair& p : pairs) {
+    if (column[p.row] >= 0 || taken[p.col]) continue;
+    column[p.row] = p.col;
+    taken[p.col] = 1;
+    if (++matched == std::min(rows, cols)) break;
   }
   return column;
 }

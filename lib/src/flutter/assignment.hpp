@@ -11,8 +11,16 @@ namespace bladerow::detail {
 /// pairs). O(n^3). Returns column[i] for every row i.
 std::vector<int> hungarian_assignment(const Eigen::MatrixXd& cost);
 
-/// Greedy matching: all pairs by cost ascending, each taken when its row and column are both
-/// free. O(n^2 log n), not optimal in general; for very large n.
-std::vector<int> greedy_assignment(const Eigen::MatrixXd& cost);
+/// One admissible (row, column) pair of a sparse assignment problem.
+struct CandidatePair {
+  double cost;
+  int row;
+  int col;
+};
+
+/// Greedy matching over candidate pairs: by cost ascending, each taken when its row and
+/// column are both free. O(p log p) for p pairs; not optimal in general (for very large n).
+/// Returns column[i] for rows 0 .. rows-1, -1 where no free candidate was left.
+std::vector<int> greedy_assignment(std::vector<CandidatePair> pairs, int rows, int cols);
 
 }  // namespace bladerow::detail

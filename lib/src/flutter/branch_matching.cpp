@@ -70,13 +70,30 @@ BranchMatch match_branches(const std::vector<cd>& predicted,
     for (int j = 0; j < n; ++j) distance(i, j) = std::abs(next.gamma[j] - predicted[i]);
   }
   Eigen::MatrixXd overlap = Eigen::MatrixXd::Zero(n, n);
-  const bool dense = n <= options.dense_limit;
-  if (dense) {
+  std::vector<double> scale(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    scale[i] = cost_scale(distance.row(i).transpose(), predicted[i], options);
+  auto cost_of = [&](int i, int j) {
+    return std::min(kCostCap, distance(i, j) / scale[i] +
+                                  options.overlap_weight * (1.0 - std::min(1.0, overlap(i, j))));
+  };
+  BranchMatch match;
+  if (n <= options.dense_limit) {
+    // Every overlap (one product, O(n^2 L)) and the optimal assignment (O(n^3)).
     overlap = (previous_vectors.adjoint() * next.vectors).cwiseAbs();
+    Eigen::MatrixXd cost(n, n);
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) cost(i, j) = cost_of(i, j);
+    }
+    match.index = hungarian_assignment(cost);
   } else {
-    // Overlaps only with each branch's nearest candidates (O(n^2) instead of O(n^3)).
+    // Large rows: overlaps only with each branch's `candidates` nearest new eigenvalues, and a
+    // greedy assignment over those pairs (O(n^2 + n m L)); a branch left without a free
+    // candidate takes the cheapest free mode (overlap computed then).
     const int m = std::min(n, options.candidates);
     std::vector<int> order(static_cast<std::size_t>(n));
+    std::vector<CandidatePair> pairs;
+    pairs.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(m));
     for (int i = 0; i < n; ++i) {
       std::iota(order.begin(), order.end(), 0);
       std::partial_sort(order.begin(), order.begin() + m, order.end(),
@@ -84,20 +101,31 @@ BranchMatch match_branches(const std::vector<cd>& predicted,
       for (int c = 0; c < m; ++c) {
         const int j = order[static_cast<std::size_t>(c)];
         overlap(i, j) = std::abs(previous_vectors.col(i).dot(next.vectors.col(j)));
+        pairs.push_back(CandidatePair{cost_of(i, j), i, j});
       }
     }
-  }
-  Eigen::MatrixXd cost(n, n);
-  for (int i = 0; i < n; ++i) {
-    const double s = cost_scale(distance.row(i).transpose(), predicted[i], options);
-    for (int j = 0; j < n; ++j) {
-      cost(i, j) =
-          std::min(kCostCap, distance(i, j) / s +
-                                 options.overlap_weight * (1.0 - std::min(1.0, overlap(i, j))));
+    match.index = greedy_assignment(std::move(pairs), n, n);
+    std::vector<char> taken(static_cast<std::size_t>(n), 0);
+    for (int j : match.index) {
+      if (j >= 0) taken[j] = 1;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (match.index[i] >= 0) continue;
+      double best = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < n; ++j) {
+        if (taken[j]) continue;
+        overlap(i, j) = std::abs(previous_vectors.col(i).dot(next.vectors.col(j)));
+        if (cost_of(i, j) < best) {
+          best = cost_of(i, j);
+          match.index[i] = j;
+        }
+      }
+      // n rows and n columns: a free column is always left (costs are finite).
+      const int j = match.index[i];
+      if (j < 0 || j >= n) throw std::logic_error("match_branches: no free mode left");
+      taken[static_cast<std::size_t>(j)] = 1;
     }
   }
-  BranchMatch match;
-  match.index = dense ? hungarian_assignment(cost) : greedy_assignment(cost);
   match.ambiguous.assign(static_cast<std::size_t>(n), 0);
   for (int i = 0; i < n; ++i) {
     if (is_ambiguous(distance.row(i).transpose(), overlap.row(i).transpose(), match.index[i], next,

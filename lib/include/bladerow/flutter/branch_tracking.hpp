@@ -30,7 +30,7 @@ struct BranchTrackingOptions {
   /// Rows with more tracked modes than this use greedy assignment, and eigenvector overlaps
   /// only with each branch's `candidates` nearest new eigenvalues (O(n^2) instead of O(n^3)).
   int dense_limit = 600;  ///< >= 1
-  int candidates = 8;     ///< >= 1
+  int candidates = 16;    ///< >= 1
 
   /// False (and a message naming the field and its range) when a field is out of range.
   bool IsValid(std::string* error) const;
