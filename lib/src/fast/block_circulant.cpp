@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bladerow/operators/singular_system_error.hpp"
 #include "fast/block_kernels.hpp"
@@ -59,7 +60,8 @@ void check_vector(const char* where, Eigen::Index got, Eigen::Index want) {
 BlockCirculant::BlockCirculant(const std::vector<Eigen::MatrixXcd>& symbol, FftPlanning planning)
     : n_(static_cast<int>(symbol.size())), d_(check_symbol(symbol)) {
   sym_ = detail::flatten_blocks(symbol, d_);
-  fft_ = std::make_shared<const detail::FftEngine>(n_, d_, rigour(planning));
+  fft_ =
+      std::make_shared<const detail::FftEngine>(n_, d_, rigour(planning), detail::FftLayout::Split);
 }
 
 BlockCirculant::BlockCirculant(int n, int d, std::vector<cd> flat,
@@ -83,13 +85,27 @@ Eigen::MatrixXcd BlockCirculant::symbol_block(int r) const {
 
 void BlockCirculant::perform_op(const Eigen::Ref<const Eigen::VectorXcd>& x,
                                 Eigen::Ref<Eigen::VectorXcd> y) const {
+  apply_impl(x, y, false);
+}
+
+void BlockCirculant::perform_op_add(const Eigen::Ref<const Eigen::VectorXcd>& x,
+                                    Eigen::Ref<Eigen::VectorXcd> y) const {
+  apply_impl(x, y, true);
+}
+
+void BlockCirculant::apply_impl(const Eigen::Ref<const Eigen::VectorXcd>& x,
+                                Eigen::Ref<Eigen::VectorXcd> y, bool accumulate) const {
   check_vector("BlockCirculant::perform_op", x.size(), rows());
   check_vector("BlockCirculant::perform_op", y.size(), rows());
-  Eigen::VectorXcd work(rows());
-  fft_->forward(x.data(), work.data());                       // xhat_r = sum_s x_s e^{-i beta_r s}
-  detail::multiply_blocks(n_, d_, sym_.data(), work.data());  // yhat_r = S_r xhat_r
-  fft_->backward(work.data(), y.data());                      // sum_r yhat_r e^{+i beta_r s}
-  y /= static_cast<double>(n_);
+  // One work buffer per thread, kept between calls (no page faults per product at large N).
+  thread_local std::vector<cd> work;
+  const std::size_t size = static_cast<std::size_t>(rows());
+  if (work.size() < size) work.resize(size);
+  detail::deinterleave(n_, d_, x.data(), work.data());  // split layout: FFTW's fast case
+  fft_->forward(work.data(), work.data());              // xhat_r = sum_s x_s e^{-i beta_r s}
+  detail::multiply_blocks_split(n_, d_, sym_.data(), 1.0 / n_, work.data());  // S_r xhat_r / N
+  fft_->backward(work.data(), work.data());  // sum_r yhat_r e^{+i beta_r s}
+  detail::interleave(n_, d_, work.data(), y.data(), accumulate);
 }
 
 Eigen::VectorXcd BlockCirculant::apply(const Eigen::Ref<const Eigen::VectorXcd>& x) const {

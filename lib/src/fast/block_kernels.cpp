@@ -40,6 +40,59 @@ void multiply_blocks(int n, int d, const cd* sym, cd* x) {
   }
 }
 
+void multiply_blocks_split(int n, int d, const cd* sym, double scale, cd* x) {
+  if (d == 1) {
+    for (int r = 0; r < n; ++r) x[r] *= scale * sym[r];
+    return;
+  }
+  if (d == 2) {
+    cd* x0 = x;
+    cd* x1 = x + n;
+    for (int r = 0; r < n; ++r) {
+      const cd* s = sym + 4 * r;
+      const cd a = x0[r], b = x1[r];
+      x0[r] = scale * (s[0] * a + s[1] * b);
+      x1[r] = scale * (s[2] * a + s[3] * b);
+    }
+    return;
+  }
+  std::vector<cd> in(static_cast<std::size_t>(d));
+  for (int r = 0; r < n; ++r) {
+    const cd* s = sym + static_cast<std::size_t>(r) * d * d;
+    for (int j = 0; j < d; ++j) in[j] = x[static_cast<std::size_t>(j) * n + r];
+    for (int i = 0; i < d; ++i) {
+      cd acc = 0.0;
+      for (int j = 0; j < d; ++j) acc += s[i * d + j] * in[j];
+      x[static_cast<std::size_t>(i) * n + r] = scale * acc;
+    }
+  }
+}
+
+void deinterleave(int n, int d, const cd* in, cd* out) {
+  if (d == 1) {
+    std::copy(in, in + n, out);
+    return;
+  }
+  for (int r = 0; r < n; ++r) {
+    for (int i = 0; i < d; ++i)
+      out[static_cast<std::size_t>(i) * n + r] = in[static_cast<std::size_t>(r) * d + i];
+  }
+}
+
+void interleave(int n, int d, const cd* in, cd* out, bool accumulate) {
+  if (accumulate) {
+    for (int r = 0; r < n; ++r) {
+      for (int i = 0; i < d; ++i)
+        out[static_cast<std::size_t>(r) * d + i] += in[static_cast<std::size_t>(i) * n + r];
+    }
+  } else {
+    for (int r = 0; r < n; ++r) {
+      for (int i = 0; i < d; ++i)
+        out[static_cast<std::size_t>(r) * d + i] = in[static_cast<std::size_t>(i) * n + r];
+    }
+  }
+}
+
 double max_block_norm1(int n, int d, const cd* sym) {
   double best = 0.0;
   for (int r = 0; r < n; ++r) {

@@ -21,8 +21,8 @@ struct FftEngine::Plans {
   fftw_plan backward = nullptr;
 };
 
-FftEngine::FftEngine(int n, int howmany, FftRigour rigour)
-    : n_(n), howmany_(howmany), plans_(std::make_unique<Plans>()) {
+FftEngine::FftEngine(int n, int howmany, FftRigour rigour, FftLayout layout)
+    : n_(n), howmany_(howmany), layout_(layout), plans_(std::make_unique<Plans>()) {
   if (n < 1 || howmany < 1) {
     throw std::invalid_argument("FftEngine: n and howmany must be >= 1 (got " + std::to_string(n) +
                                 ", " + std::to_string(howmany) + ")");
@@ -36,10 +36,17 @@ FftEngine::FftEngine(int n, int howmany, FftRigour rigour)
   auto* pb = reinterpret_cast<fftw_complex*>(b.data());
   const int dims[1] = {n};
   std::lock_guard<std::mutex> lock(planner_mutex());
-  plans_->forward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, howmany, 1, pb, nullptr,
-                                       howmany, 1, FFTW_FORWARD, flags);
-  plans_->backward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, howmany, 1, pb, nullptr,
-                                        howmany, 1, FFTW_BACKWARD, flags);
+  if (layout == FftLayout::Interleaved) {
+    plans_->forward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, howmany, 1, pb, nullptr,
+                                         howmany, 1, FFTW_FORWARD, flags);
+    plans_->backward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, howmany, 1, pb, nullptr,
+                                          howmany, 1, FFTW_BACKWARD, flags);
+  } else {
+    plans_->forward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, 1, n, pa, nullptr, 1, n,
+                                         FFTW_FORWARD, flags);
+    plans_->backward = fftw_plan_many_dft(1, dims, howmany, pa, nullptr, 1, n, pa, nullptr, 1, n,
+                                          FFTW_BACKWARD, flags);
+  }
   if (plans_->forward == nullptr || plans_->backward == nullptr) {
     if (plans_->forward) fftw_destroy_plan(plans_->forward);
     if (plans_->backward) fftw_destroy_plan(plans_->backward);

@@ -16,16 +16,23 @@ namespace bladerow::detail {
 
 enum class FftRigour { Estimate, Measure };
 
+/// Interleaved: element j of sequence k at j * howmany + k (out-of-place transforms).
+/// Split: sequence k contiguous at [k n, (k+1) n) (in-place transforms: in == out required),
+/// which FFTW runs markedly faster for large n than the strided interleaved layout.
+enum class FftLayout { Interleaved, Split };
+
 class FftEngine {
  public:
-  FftEngine(int n, int howmany, FftRigour rigour = FftRigour::Estimate);
+  FftEngine(int n, int howmany, FftRigour rigour = FftRigour::Estimate,
+            FftLayout layout = FftLayout::Interleaved);
   ~FftEngine();
   FftEngine(const FftEngine&) = delete;
   FftEngine& operator=(const FftEngine&) = delete;
 
   int size() const { return n_; }
   int howmany() const { return howmany_; }
-  /// in, out: n * howmany values each, distinct arrays.
+  FftLayout layout() const { return layout_; }
+  /// in, out: n * howmany values each; distinct arrays (Interleaved) or the same (Split).
   void forward(const std::complex<double>* in, std::complex<double>* out) const;
   void backward(const std::complex<double>* in, std::complex<double>* out) const;
 
@@ -33,6 +40,7 @@ class FftEngine {
   struct Plans;
   int n_;
   int howmany_;
+  FftLayout layout_;
   std::unique_ptr<Plans> plans_;
 };
 

@@ -94,8 +94,12 @@ GmresSummary gmres(const VectorMap& apply_a, const VectorMap& apply_m_inverse,
     }
   };
 
-  apply_a(x, w);
-  r = b - w;
+  if ((x.array() == cd(0.0)).all()) {
+    r = b;  // zero initial guess: no product needed
+  } else {
+    apply_a(x, w);
+    r = b - w;
+  }
   double r_norm = r.norm();
   double best = r_norm;
   int stalled = 0;
@@ -110,19 +114,20 @@ GmresSummary gmres(const VectorMap& apply_a, const VectorMap& apply_m_inverse,
       apply_a(z, w);
       ++summary.iterations;
       const double w_norm0 = w.norm();
-      for (int i = 0; i <= j; ++i) {
-        const cd hij = v.col(i).dot(w);
-        h(i, j) = hij;
-        w -= hij * v.col(i);
+      // Classical Gram-Schmidt as two matrix-vector products (memory traffic: V is read twice
+      // per step instead of once per column and w re-read per column as in modified GS), with
+      // the DGKS re-orthogonalisation when the norm drops below 1/sqrt(2) of its value.
+      const auto basis = v.leftCols(j + 1);
+      Eigen::VectorXcd coefficients = basis.adjoint() * w;
+      w.noalias() -= basis * coefficients;
+      double w_norm = w.norm();
+      if (w_norm < 0.7071 * w_norm0) {
+        const Eigen::VectorXcd again = basis.adjoint() * w;
+        w.noalias() -= basis * again;
+        coefficients += again;
+        w_norm = w.norm();
       }
-      if (w.norm() < 0.5 * w_norm0) {  // re-orthogonalise once
-        for (int i = 0; i <= j; ++i) {
-          const cd hij = v.col(i).dot(w);
-          h(i, j) += hij;
-          w -= hij * v.col(i);
-        }
-      }
-      const double w_norm = w.norm();
+      h.col(j).head(j + 1) = coefficients;
       h(j + 1, j) = w_norm;
       for (int i = 0; i < j; ++i) {  // apply the previous rotations to column j
         const cd t = cs[i] * h(i, j) + sn[i] * h(i + 1, j);

@@ -1,5 +1,6 @@
 #include "bladerow/fast/krylov_solver.hpp"
 
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -56,6 +57,11 @@ KrylovSummary KrylovFactor::solve(const Eigen::Ref<const Eigen::VectorXcd>& f,
   return s;
 }
 
+void KrylovFactor::refactor(std::complex<double> gamma) {
+  lu_.refactor(gamma);
+  gamma_ = gamma;
+}
+
 Eigen::VectorXcd KrylovFactor::solve_truncated(const Eigen::Ref<const Eigen::VectorXcd>& f) const {
   Eigen::VectorXcd x = f;
   lu_.solve(x);
@@ -103,8 +109,15 @@ std::vector<ForcedResponse> KrylovSolver::sweep(const WakeExcitation& excitation
   out.reserve(omega_ratios.size());
   if (summaries != nullptr) summaries->clear();
   Eigen::VectorXcd x;
+  std::unique_ptr<KrylovFactor> lu;
   for (double w : omega_ratios) {
-    const KrylovSummary s = factor(gamma_from_omega_ratio(w)).solve(f, x);
+    const std::complex<double> gamma = gamma_from_omega_ratio(w);
+    if (lu) {
+      lu->refactor(gamma);
+    } else {
+      lu = std::make_unique<KrylovFactor>(factor(gamma));
+    }
+    const KrylovSummary s = lu->solve(f, x);
     if (summaries != nullptr) summaries->push_back(s);
     out.push_back(make_response(model_, *waves_, w, x));
   }

@@ -114,36 +114,47 @@ Eigen::MatrixXcd RowImpedance::influence(int s, int t) const {
 
 void RowImpedance::apply_aero(const Eigen::Ref<const Eigen::VectorXcd>& x,
                               Eigen::Ref<Eigen::VectorXcd> y) const {
+  y.setZero();
+  add_aero(x, y);
+}
+
+void RowImpedance::add_aero(const Eigen::Ref<const Eigen::VectorXcd>& x,
+                            Eigen::Ref<Eigen::VectorXcd> y) const {
   if (x.size() != size() || y.size() != size()) {
     throw std::invalid_argument("RowImpedance: vector length must be N d = " +
                                 std::to_string(size()));
   }
   if (common_axis_) {
-    aero_.perform_op(x, y);
+    aero_.perform_op_add(x, y);
     return;
   }
   Eigen::VectorXcd u(2 * n_), v(2 * n_);
   for (int s = 0; s < n_; ++s) u.segment<2>(2 * s) = motion_[s] * x.segment(s * d_, d_);
   aero_.perform_op(u, v);
-  for (int s = 0; s < n_; ++s) y.segment(s * d_, d_) = load_[s] * v.segment<2>(2 * s);
+  for (int s = 0; s < n_; ++s) y.segment(s * d_, d_) += load_[s] * v.segment<2>(2 * s);
 }
 
 void RowImpedance::apply(std::complex<double> gamma, const Eigen::Ref<const Eigen::VectorXcd>& x,
                          Eigen::Ref<Eigen::VectorXcd> y) const {
-  apply_aero(x, y);
+  if (x.size() != size() || y.size() != size()) {
+    throw std::invalid_argument("RowImpedance: vector length must be N d = " +
+                                std::to_string(size()));
+  }
+  // y = blockdiag(M_s - gamma K_s) x, then y += A_phys x by FFT.
   if (d_ == 2) {
     for (int s = 0; s < n_; ++s) {
       const ImpedanceBlocks& b = blocks_[static_cast<std::size_t>(s)];
       const cd x0 = x(2 * s), x1 = x(2 * s + 1);
-      y(2 * s) += (b.mass(0, 0) - gamma * b.stiffness(0)) * x0 + b.mass(0, 1) * x1;
-      y(2 * s + 1) += b.mass(1, 0) * x0 + (b.mass(1, 1) - gamma * b.stiffness(1)) * x1;
+      y(2 * s) = (b.mass(0, 0) - gamma * b.stiffness(0)) * x0 + b.mass(0, 1) * x1;
+      y(2 * s + 1) = b.mass(1, 0) * x0 + (b.mass(1, 1) - gamma * b.stiffness(1)) * x1;
     }
   } else {
     for (int s = 0; s < n_; ++s) {
       const ImpedanceBlocks& b = blocks_[static_cast<std::size_t>(s)];
-      y(s) += (b.mass(0, 0) - gamma * b.stiffness(0)) * x(s);
+      y(s) = (b.mass(0, 0) - gamma * b.stiffness(0)) * x(s);
     }
   }
+  add_aero(x, y);
 }
 
 void RowImpedance::apply_stiffness(const Eigen::Ref<const Eigen::VectorXcd>& x,

@@ -138,15 +138,36 @@ Eigen::SparseMatrix<std::complex<double>> TruncatedImpedance::matrix(
   return m;
 }
 
+namespace {
+[[noreturn]] void throw_singular(std::complex<double> gamma, int status, double ratio) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "singular system: the truncated impedance Z_q(gamma) is singular to working "
+        "precision at gamma = "
+     << gamma.real() << (gamma.imag() < 0 ? " - " : " + ") << std::abs(gamma.imag())
+     << "i (KLU status " << status << ", pivot ratio " << ratio << ")";
+  throw SingularSystemError(os.str());
+}
+
+void check_gamma(std::complex<double> gamma) {
+  if (!std::isfinite(gamma.real()) || !std::isfinite(gamma.imag())) {
+    throw std::invalid_argument("TruncatedImpedance::factorize: gamma must be finite");
+  }
+}
+}  // namespace
+
 TruncatedLU::TruncatedLU(std::shared_ptr<const detail::KluPattern> pattern,
                          std::complex<double> gamma)
     : pattern_(std::move(pattern)),
       numeric_(std::make_unique<detail::KluNumeric>()),
       gamma_(gamma) {
-  if (!std::isfinite(gamma.real()) || !std::isfinite(gamma.imag())) {
-    throw std::invalid_argument("TruncatedImpedance::factorize: gamma must be finite");
-  }
-  std::vector<cd> values = pattern_->values(gamma);
+  check_gamma(gamma);
+  factor_fresh();
+}
+
+void TruncatedLU::factor_fresh() {
+  if (numeric_->numeric != nullptr) klu_z_free_numeric(&numeric_->numeric, &numeric_->common);
+  std::vector<cd> values = pattern_->values(gamma_);
   // KLU reads the interleaved (re, im) doubles of std::complex<double> (layout guaranteed).
   numeric_->numeric =
       klu_z_factor(const_cast<int*>(pattern_->ap.data()), const_cast<int*>(pattern_->ai.data()),
@@ -157,15 +178,27 @@ TruncatedLU::TruncatedLU(std::shared_ptr<const detail::KluPattern> pattern,
     pivot_ratio_ = numeric_->common.rcond;
     singular = !(pivot_ratio_ > pattern_->n * std::numeric_limits<double>::epsilon());
   }
-  if (singular) {
-    std::ostringstream os;
-    os.precision(17);
-    os << "singular system: the truncated impedance Z_q(gamma) is singular to working "
-          "precision at gamma = "
-       << gamma.real() << (gamma.imag() < 0 ? " - " : " + ") << std::abs(gamma.imag())
-       << "i (KLU status " << numeric_->common.status << ", pivot ratio " << pivot_ratio_ << ")";
-    throw SingularSystemError(os.str());
+  if (singular) throw_singular(gamma_, numeric_->common.status, pivot_ratio_);
+}
+
+void TruncatedLU::refactor(std::complex<double> gamma) {
+  check_gamma(gamma);
+  gamma_ = gamma;
+  const double previous = pivot_ratio_;
+  std::vector<cd> values = pattern_->values(gamma);
+  const int ok =
+      klu_z_refactor(const_cast<int*>(pattern_->ap.data()), const_cast<int*>(pattern_->ai.data()),
+                     reinterpret_cast<double*>(values.data()), pattern_->symbolic,
+                     numeric_->numeric, &numeric_->common);
+  if (ok) {
+    klu_z_rcond(pattern_->symbolic, numeric_->numeric, &numeric_->common);
+    pivot_ratio_ = numeric_->common.rcond;
+    if (numeric_->common.status == KLU_OK && pivot_ratio_ >= 1e-3 * previous &&
+        pivot_ratio_ > pattern_->n * std::numeric_limits<double>::epsilon()) {
+      return;
+    }
   }
+  factor_fresh();  // the old pivot order no longer suits this gamma
 }
 
 TruncatedLU::TruncatedLU(TruncatedLU&&) noexcept = default;

@@ -16,8 +16,9 @@
 // The data are complex, so complex-to-complex transforms are used (a real-to-complex
 // transform would only pay for real sequences). FFTW plans are made once per operator, with
 // FFTW_UNALIGNED, and shared (read-only) by copies, shift solvers and inverses; planning is
-// serialised by a mutex. perform_op may be called concurrently on one object (each call uses
-// its own buffer).
+// serialised by a mutex. Products de-interleave x into a per-thread work buffer (kept between
+// calls: up to N d values per thread) and run in-place transforms of the d contiguous
+// sequences, FFTW's fast case; perform_op may be called concurrently on one object.
 //
 // Models the LinearOperator concept (operators/linear_operator.hpp): C - sigma I has the
 // symbol S_r - sigma I, so it is factorised and solved per r in O(N d^3) + two FFTs.
@@ -61,6 +62,9 @@ class BlockCirculant {
   /// y = C x (lengths N d; x and y must not overlap).
   void perform_op(const Eigen::Ref<const Eigen::VectorXcd>& x,
                   Eigen::Ref<Eigen::VectorXcd> y) const;
+  /// y += C x.
+  void perform_op_add(const Eigen::Ref<const Eigen::VectorXcd>& x,
+                      Eigen::Ref<Eigen::VectorXcd> y) const;
   Eigen::VectorXcd apply(const Eigen::Ref<const Eigen::VectorXcd>& x) const;
 
   /// C - sigma I (symbol S_r - sigma I), sharing the FFT plans.
@@ -82,6 +86,8 @@ class BlockCirculant {
 
  private:
   friend class BlockCirculantShiftSolver;
+  void apply_impl(const Eigen::Ref<const Eigen::VectorXcd>& x, Eigen::Ref<Eigen::VectorXcd> y,
+                  bool accumulate) const;
   BlockCirculant(int n, int d, std::vector<std::complex<double>> flat,
                  std::shared_ptr<const detail::FftEngine> fft);
   int n_ = 0;

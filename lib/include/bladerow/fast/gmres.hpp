@@ -4,10 +4,12 @@
 //
 // Right preconditioning solves A M^{-1} u = b and returns x = M^{-1} u, so the residual that
 // GMRES minimises over each Krylov space is the true residual b - A x of the original system
-// (no preconditioned norm enters the stopping test). Arnoldi uses modified Gram-Schmidt with
-// one re-orthogonalisation pass when the new vector lost more than half of its norm
-// ("twice is enough", Giraud et al. 2005); the small least-squares problem is solved by
-// Givens rotations. After every cycle (and at the end) the residual is recomputed as
+// (no preconditioned norm enters the stopping test). Arnoldi uses classical Gram-Schmidt
+// written as two matrix-vector products (half the memory traffic of modified Gram-Schmidt,
+// which matters at N ~ 1e6), re-orthogonalised once when the new vector lost more than
+// 1 - 1/sqrt(2) of its norm (Daniel, Gragg, Kaufman & Stewart 1976; "twice is enough");
+// the small least-squares problem is solved by Givens rotations. After every cycle (and at the end)
+// the residual is recomputed as
 // ||b - A x|| from scratch; the solve is Converged when that true relative residual is
 // <= tolerance (the rotation estimate is only used to end a cycle early).
 #include <Eigen/Core>

@@ -55,6 +55,8 @@ class KrylovFactor {
   /// x_q = Z_q(gamma)^{-1} f (the truncated approximation).
   Eigen::VectorXcd solve_truncated(const Eigen::Ref<const Eigen::VectorXcd>& f) const;
   std::complex<double> gamma() const { return gamma_; }
+  /// Moves to a new gamma by re-factorising Z_q in place (TruncatedLU::refactor).
+  void refactor(std::complex<double> gamma);
 
  private:
   friend class KrylovSolver;
@@ -81,7 +83,8 @@ class KrylovSolver {
   /// Z X = -F_wake at omega/omega0 = omega_ratio.
   ForcedResponse response(const WakeExcitation& excitation, double omega_ratio,
                           KrylovSummary* summary = nullptr) const;
-  /// Every ratio; each frequency starts GMRES from the previous frequency's solution.
+  /// Every ratio; each frequency re-factorises Z_q with the previous pivot order and starts
+  /// GMRES from the previous frequency's solution.
   std::vector<ForcedResponse> sweep(const WakeExcitation& excitation,
                                     const std::vector<double>& omega_ratios,
                                     std::vector<KrylovSummary>* summaries = nullptr) const;

@@ -68,9 +68,10 @@ class RowImpedance {
   /// y = Z(gamma) x in O(N log N); x and y of length N d, not overlapping.
   void apply(std::complex<double> gamma, const Eigen::Ref<const Eigen::VectorXcd>& x,
              Eigen::Ref<Eigen::VectorXcd> y) const;
-  /// y = A_phys x.
+  /// y = A_phys x, and y += A_phys x.
   void apply_aero(const Eigen::Ref<const Eigen::VectorXcd>& x,
                   Eigen::Ref<Eigen::VectorXcd> y) const;
+  void add_aero(const Eigen::Ref<const Eigen::VectorXcd>& x, Eigen::Ref<Eigen::VectorXcd> y) const;
   /// y = K x, y = K^{-1} x, y = M x (block-diagonal, O(N)).
   void apply_stiffness(const Eigen::Ref<const Eigen::VectorXcd>& x,
                        Eigen::Ref<Eigen::VectorXcd> y) const;

@@ -55,6 +55,11 @@ class TruncatedLU {
 
   /// x <- Z_q(gamma)^{-1} x (N d values).
   void solve(Eigen::Ref<Eigen::VectorXcd> x) const;
+  /// Re-factorises in place at a new gamma with the previous pivot order (KLU's refactor,
+  /// about 2.5 times faster than a factorisation: what a sweep does per frequency). Falls back
+  /// to a full factorisation with fresh pivoting when the pivot ratio falls below 1e-3 of the
+  /// previous one; SingularSystemError as factorize().
+  void refactor(std::complex<double> gamma);
   std::complex<double> gamma() const { return gamma_; }
   /// KLU's cheap reciprocal condition estimate min |u_ii| / max |u_ii|.
   double pivot_ratio() const { return pivot_ratio_; }
@@ -62,6 +67,7 @@ class TruncatedLU {
  private:
   friend class TruncatedImpedance;
   TruncatedLU(std::shared_ptr<const detail::KluPattern> pattern, std::complex<double> gamma);
+  void factor_fresh();
   std::shared_ptr<const detail::KluPattern> pattern_;
   std::unique_ptr<detail::KluNumeric> numeric_;
   std::complex<double> gamma_;
