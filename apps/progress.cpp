@@ -74,7 +74,7 @@ void Progress::draw(bool force) {
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '.');
     std::string text = stage_;
-    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    if (text.size() > 60) text = text.substr(0, 57) + "...";
     std::fprintf(stderr, "\r\033[K[%s] %3.0f%% %5.1fs %s", bar.c_str(), 100.0 * fraction, elapsed,
                  text.c_str());
   } else {

@@ -26,6 +26,7 @@ import json
 import math
 import os
 import sys
+import textwrap
 
 import matplotlib
 
@@ -61,8 +62,9 @@ def save(fig, path):
     print(path)
 
 
-def title_of(results):
-    return results["case"].get("title") or os.path.basename(results["case"]["file"])
+def title_of(results, width=90):
+    title = results["case"].get("title") or os.path.basename(results["case"]["file"])
+    return "\n".join(textwrap.wrap(title, width))
 
 
 # ---- eigenvalues ---------------------------------------------------------------------------
@@ -91,9 +93,13 @@ def plot_eigenvalues(result_dir, results, out, prefix):
                 sel = t["k"] == k
                 mu, nu, r = t["mu_bar"][sel], t["nu_bar"][sel], t["dominant_r"][sel]
                 order = np.lexsort((nu, r))
-                # one closed loop per frequency group of the tuned locus (bending, torsion)
-                ax.plot(np.append(mu[order], mu[order][:1]), np.append(nu[order], nu[order][:1]),
-                        "-", color=color, lw=0.6, alpha=0.5)
+                x, y = np.append(mu[order], mu[order][:1]), np.append(nu[order], nu[order][:1])
+                # joined in order of r (a closed loop for a tuned row), broken where the locus
+                # jumps between separated groups (mistuned rows, bending vs torsion modes)
+                step = np.hypot(np.diff(x) / max(np.ptp(mu), 1e-300), np.diff(y) / max(np.ptp(nu), 1e-300))
+                jump = np.flatnonzero(step > 4.0 * np.median(step))
+                for seg_x, seg_y in zip(np.split(x, jump + 1), np.split(y, jump + 1)):
+                    ax.plot(seg_x, seg_y, "-", color=color, lw=0.6, alpha=0.5)
                 ax.plot(mu, nu, "o", ms=3.2, color=color, label=label)
             else:
                 if k is not None:
@@ -117,10 +123,10 @@ def plot_eigenvalues(result_dir, results, out, prefix):
         ax.set_xlabel(r"$\bar\mu$ = growth rate / $\omega_0$  (flutter when > 0)")
         ax.set_ylabel(r"$\bar\nu$ = frequency / $\omega_0$")
         what = "root locus over k" if k is None else "eigenvalues at k = %g" % k
-        ax.set_title("%s\n%s" % (title_of(results), what), fontsize=9)
+        ax.set_title("%s\n%s" % (title_of(results, 75), what), fontsize=9)
         ax.ticklabel_format(axis="x", style="sci", scilimits=(-2, 2))
         ax.grid(True, lw=0.3)
-        ax.legend(fontsize=8, loc="best")
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         save(fig, os.path.join(out, "%s_rootlocus%s.png" % (prefix, suffix)))
 
 
@@ -215,9 +221,10 @@ def plot_flutter(result_dir, results, out, prefix):
             v = np.array([float(r["V_F"]) for r in rows])
             ok = np.array([r["status"] in ("flutter", "not-converged") for r in rows])
             ax.plot(x[ok], v[ok], "o-", color=COLORS[i % len(COLORS)], ms=4, label=label)
-            if (~ok).any():
-                ax.plot(x[~ok], np.full((~ok).sum(), np.nanmax(v[ok]) if ok.any() else 1.0), "x",
-                        color=COLORS[i % len(COLORS)], label="%s: no flutter in k range" % label)
+            if (~ok).any():  # no flutter point in the k range: marked on the x axis
+                ax.plot(x[~ok], np.full((~ok).sum(), 0.0), "x", ms=8, mew=2, clip_on=False,
+                        transform=ax.get_xaxis_transform(), color=COLORS[i % len(COLORS)],
+                        label="%s: %s" % (label, rows[int(np.argmax(~ok))]["status"]))
         ax.set_xlabel(xlabel)
         ax.legend(fontsize=8)
     ax.set_ylabel(r"flutter speed $V_F / (b\,\omega_0)$")
@@ -249,11 +256,32 @@ def plot_response(result_dir, results, out, prefix):
             sel = t["R"] == R
             w, blade, amp = t["omega_ratio"][sel], t["blade"][sel], np.hypot(t[re][sel], t[im][sel])
             n = int(blade.max()) + 1
-            cmap = plt.get_cmap("viridis")
-            for s in range(n):
-                bs = blade == s
-                ax.plot(w[bs], amp[bs] / ref, "-", lw=0.6, color=cmap(s / max(n - 1, 1)),
-                        alpha=0.8, label="mistuned, blade s = 0 .. %d" % (n - 1) if s == 0 else None)
+            curves = [(w[blade == s], amp[blade == s] / ref) for s in range(n)]
+            # blades with the same curve (alternating mistuning: all even, all odd) are one group
+            groups = []  # lists of blades whose curves agree to 1e-7 of the largest value
+            for s, (_, y) in enumerate(curves):
+                for g in groups:
+                    y0 = curves[g[0]][1]
+                    if len(y0) == len(y) and np.max(np.abs(y - y0)) <= 1e-7 * max(np.max(y0), 1e-300):
+                        g.append(s)
+                        break
+                else:
+                    groups.append([s])
+                if len(groups) > 8:
+                    break
+            if len(groups) <= 8:
+                for j, members in enumerate(groups):
+                    x, y = curves[members[0]]
+                    names = ", ".join(str(m) for m in members[:3]) + (", ..." if len(members) > 3 else "")
+                    ax.plot(x, y, "-", lw=1.2, color=COLORS[j % len(COLORS)],
+                            label="mistuned, blade%s %s (%d)" % ("s" if len(members) > 1 else "", names,
+                                                                 len(members)))
+            else:
+                cmap = plt.get_cmap("viridis")
+                for s, (x, y) in enumerate(curves):
+                    ax.plot(x, y, "-", lw=0.6, color=cmap(s / max(n - 1, 1)), alpha=0.8,
+                            label="mistuned, one curve per blade (colour: s = 0 .. %d)" % (n - 1)
+                            if s == 0 else None)
             sel = (tt["R"] == R) & (tt["blade"] == 0)
             ax.plot(tt["omega_ratio"][sel], np.hypot(tt[re][sel], tt[im][sel]) / ref, "k--", lw=1.4,
                     label="tuned (every blade)")
@@ -266,7 +294,7 @@ def plot_response(result_dir, results, out, prefix):
             ax.set_ylim(bottom=0)
             ax.grid(True, lw=0.3)
             ax.legend(fontsize=7, loc="upper left")
-        fig.suptitle("%s (k = %g)" % (title_of(results), t["k"][0]), fontsize=9)
+        fig.suptitle(title_of(results, 60 * len(runs)), fontsize=9)
         fig.tight_layout()
         save(fig, os.path.join(out, "%s_response_R%d.png" % (prefix, R)))
 

@@ -31,8 +31,9 @@ mkdir -p "$tmp/aero"
 # Every case, the longest first so that the two workers finish together.
 cases=(fig12 fig11 fig06 fig13 fig10 fig14 fig04 fig05 fig08 fig09)
 start=$SECONDS
-printf '%s\n' "${cases[@]}" |
-  xargs -P "$jobs" -I{} "$bin" run examples/rotor12/{}.toml -o "$tmp/{}" --quiet
+export bin tmp
+printf '%s\n' "${cases[@]}" | xargs -P "$jobs" -I{} bash -c \
+  '"$bin" run "examples/rotor12/$1.toml" -o "$tmp/$1" --quiet >/dev/null && echo "  $1 done"' _ {}
 echo "rotor12.sh: ${#cases[@]} cases in $((SECONDS - start)) s"
 
 dirs=()
