@@ -12,3 +12,8 @@ bladerow_add_test(test_solvers
   test_response_peak.cpp
   test_whitehead_bound.cpp
   test_bad_input.cpp)
+
+# The paper reproduction (NASA Rotor 12): needs the Whitehead aerodynamics and reads its inputs
+# from examples/rotor12/.
+bladerow_add_test(test_rotor12_paper test_rotor12_paper.cpp)
+target_compile_definitions(test_rotor12_paper PRIVATE BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

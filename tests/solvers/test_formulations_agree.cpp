@@ -78,8 +78,8 @@ TEST_P(FormulationsAgree, EigenvaluesModesAndResponses) {
     }
   }
   EXPECT_LE(worst_response, 1e-10);
-  RecordProperty("max_eigenvalue_error", std::to_string(max_error / scale));
-  RecordProperty("max_response_error", std::to_string(worst_response));
+  RecordProperty("max_eigenvalue_error", test::sci(max_error / scale));
+  RecordProperty("max_response_error", test::sci(worst_response));
 }
 
 std::string name(const ::testing::TestParamInfo<std::tuple<int, DofModel, bool>>& info) {

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "bladerow/aero/coefficients.hpp"
@@ -18,6 +20,14 @@
 namespace bladerow::test {
 
 using cd = std::complex<double>;
+
+/// A double in scientific notation with 6 significant digits (for RecordProperty).
+inline std::string sci(double v) {
+  std::ostringstream os;
+  os.precision(6);
+  os << std::scientific << v;
+  return os.str();
+}
 
 /// Uniform deviates in [lo, hi) from the library's fixed generator (reproducible).
 class Uniform {

@@ -3,7 +3,8 @@
 // blade amplitude in a single-engine-order response never exceeds (1 + sqrt(N))/2 times the
 // tuned peak. (Proof in this setting: the row matrix is K + i d I with K Hermitian, so
 // (K + i d I)^{-1} = (V - i I)/(2d) with V unitary; |x_s| <= (|f_s| + ||f||)/(2d).)
-// Synthetic coupling tables; random search plus hill climbing for the worst case; the worst
+// Synthetic coupling tables; random search plus hill climbing for the worst case (responses by
+// modal superposition, exact at fixed k, the worst case confirmed by the dense LU); the worst
 // amplification found is printed and recorded. A second test shows that with unequal damping
 // the bound fails, so the first one can.
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include "bladerow/solvers/response_peak.hpp"
 #include "bladerow/solvers/tuned.hpp"
 #include "bladerow/structure/mistuning.hpp"
+#include "modal_response.hpp"
 #include "test_models.hpp"
 
 namespace bladerow {
@@ -56,26 +58,37 @@ BladeRow row_of(const Case& c) {
 
 PeakSearchOptions search_options(int n) {
   PeakSearchOptions o;
-  o.grid_points = n > 10 ? 250 : 500;  // peaks ~0.04 wide on [0.6, 1.6]
+  o.grid_points = n > 10 ? 1000 : 500;  // peaks ~0.04 wide on [0.6, 1.6]
   o.refined_candidates = 4;
   o.tolerance = 1e-9;
   return o;
 }
 
-/// Mistuned peak over tuned peak, both found by the same peak search.
-double amplification(const Case& c) {
+/// Mistuned peak over tuned peak, both found by the same peak search. The search over many
+/// cases uses modal superposition (exact at fixed k); `confirm` repeats the mistuned value with
+/// the dense physical-coordinate LU at the peak found.
+double amplification(const Case& c, bool confirm = false) {
   const AeroTable table = table_of(c);
   const BladeRow row = row_of(c);
-  const AeroelasticSystem sys = assemble_system(row, table, Formulation::Physical);
-  const ResponsePeak mistuned =
-      find_response_peak(sys, {kEngineOrder, 1.0}, 0.6, 1.6, search_options(row.size()));
+  const test::ModalResponse modal(row, table, kEngineOrder);
+  const ResponsePeak mistuned = find_response_peak(modal, 0.6, 1.6, search_options(row.size()));
   BladeRow tuned = row;
   for (auto& b : tuned.blades) b.omega_alpha = 1.0;
+  PeakSearchOptions single_peak = search_options(row.size());
+  single_peak.grid_points = 200;  // the tuned response has one peak, ~0.04 wide
   const ResponsePeak reference = find_response_peak(
       [&](double w) {
         return response_tuned(tuned, table, {kEngineOrder, 1.0}, w).blades;
       },
-      0.6, 1.6, search_options(row.size()));
+      0.6, 1.6, single_peak);
+  if (confirm) {
+    const AeroelasticSystem sys = assemble_system(row, table, Formulation::Physical);
+    const double direct = solve_response(sys, {kEngineOrder, 1.0}, mistuned.omega_ratio)
+                              .blades.col(1)
+                              .cwiseAbs()
+                              .maxCoeff();
+    EXPECT_NEAR(direct, mistuned.amplitude, 1e-9 * direct);
+  }
   return mistuned.amplitude / reference.amplitude;
 }
 
@@ -89,14 +102,11 @@ Case random_case(int n, test::Uniform& u, double sigma, double damping) {
   return c;
 }
 
-class WhiteheadBound : public ::testing::TestWithParam<int> {};
-
-TEST_P(WhiteheadBound, NeverExceeded) {
-  const int n = GetParam();
+/// Random cases, then hill climbing from the worst; returns the worst amplification found and
+/// expects every case within the bound.
+double search_worst_case(int n, int random_cases, int climb_steps) {
   const double bound = 0.5 * (1.0 + std::sqrt(static_cast<double>(n)));
   test::Uniform u(4242 + n);
-  const int random_cases = n > 10 ? 4 : 30;
-  const int climb_steps = n > 10 ? 10 : 120;
   double worst = 0.0;
   Case best;
   for (int i = 0; i < random_cases; ++i) {
@@ -124,15 +134,29 @@ TEST_P(WhiteheadBound, NeverExceeded) {
       step *= 0.98;
     }
   }
-  std::cout << "[ Whitehead ] N = " << n << ": worst amplification found " << worst
-            << ", bound (1 + sqrt(N))/2 = " << bound << " (" << 100.0 * worst / bound
-            << " % of the bound)\n";
-  RecordProperty("worst_amplification", std::to_string(worst));
-  RecordProperty("bound", std::to_string(bound));
+  amplification(best, /*confirm=*/true);
+  std::cout << "[ Whitehead ] N = " << n << ": worst amplification found " << worst << " in "
+            << random_cases + climb_steps << " cases, bound (1 + sqrt(N))/2 = " << bound << " ("
+            << 100.0 * worst / bound << " % of the bound)\n";
+  ::testing::Test::RecordProperty("worst_amplification", test::sci(worst));
+  ::testing::Test::RecordProperty("bound", test::sci(bound));
+  return worst;
+}
+
+class WhiteheadBound : public ::testing::TestWithParam<int> {};
+
+TEST_P(WhiteheadBound, NeverExceeded) {
+  const int n = GetParam();
+  const double worst = n > 10 ? search_worst_case(n, 6, 40) : search_worst_case(n, 30, 120);
   EXPECT_GT(worst, 1.0);  // mistuning does amplify: the search is not degenerate
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, WhiteheadBound, ::testing::Values(4, 6, 8, 56));
+
+// A longer search at N = 56 (run with --gtest_also_run_disabled_tests; docs/blade_row.md).
+TEST(WhiteheadBound, DISABLED_LongSearchN56) {
+  search_worst_case(56, 20, 1000);
+}
 
 TEST(WhiteheadBound, FailsWithUnequalDamping) {
   // Heavily damped forced wave, lightly damped others: mistuning leaks the response into the

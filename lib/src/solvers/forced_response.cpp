@@ -8,20 +8,6 @@
 
 namespace bladerow {
 
-namespace detail {
-void check_excitation(const WakeExcitation& excitation, int blades) {
-  if (excitation.engine_order < 0 || excitation.engine_order >= blades) {
-    throw std::invalid_argument(
-        "engine order R must satisfy 0 <= R < N = " + std::to_string(blades) + " (got " +
-        std::to_string(excitation.engine_order) +
-        "; the wake coefficients depend on beta_R = 2 pi R / N only, so reduce R modulo N)");
-  }
-  if (!std::isfinite(excitation.amplitude.real()) || !std::isfinite(excitation.amplitude.imag())) {
-    throw std::invalid_argument("wake amplitude w/V must be finite");
-  }
-}
-}  // namespace detail
-
 ForcedResponse solve_response(const AeroelasticSystem& system, const WakeExcitation& excitation,
                               double omega_ratio) {
   detail::check_excitation(excitation, system.blades);

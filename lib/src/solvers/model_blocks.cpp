@@ -1,5 +1,6 @@
 #include "solvers/model_blocks.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +16,18 @@ void check_model(const BladeRow& row, const AeroTable& table, const char* where)
                                 std::to_string(table.size()) +
                                 " entries but the row has N = " + std::to_string(row.size()) +
                                 " blades (one entry per r = 0 .. N-1 is required)");
+  }
+}
+
+void check_excitation(const WakeExcitation& excitation, int blades) {
+  if (excitation.engine_order < 0 || excitation.engine_order >= blades) {
+    throw std::invalid_argument(
+        "engine order R must satisfy 0 <= R < N = " + std::to_string(blades) + " (got " +
+        std::to_string(excitation.engine_order) +
+        "; the wake coefficients depend on beta_R = 2 pi R / N only, so reduce R modulo N)");
+  }
+  if (!std::isfinite(excitation.amplitude.real()) || !std::isfinite(excitation.amplitude.imag())) {
+    throw std::invalid_argument("wake amplitude w/V must be finite");
   }
 }
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "bladerow/solvers/aero_table.hpp"
+#include "bladerow/solvers/wake_excitation.hpp"
 #include "bladerow/structure/blade_row.hpp"
 
 namespace bladerow::detail {
@@ -11,6 +12,9 @@ namespace bladerow::detail {
 /// row.validate(), table.validate(), and table.size() == row.size(); messages start with
 /// `where`.
 void check_model(const BladeRow& row, const AeroTable& table, const char* where);
+
+/// 0 <= R < N and a finite amplitude (std::invalid_argument otherwise).
+void check_excitation(const WakeExcitation& excitation, int blades);
 
 /// Indices into the 2-DOF blade-major stacking (h_0, alpha_0, h_1, ...) kept by `dof`.
 std::vector<Eigen::Index> kept_indices(int blades, DofModel dof);

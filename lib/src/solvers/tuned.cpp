@@ -14,8 +14,6 @@
 namespace bladerow {
 
 namespace detail {
-void check_excitation(const WakeExcitation& excitation, int blades);  // forced_response.cpp
-
 namespace {
 void require_tuned(const BladeRow& row) {
   for (int s = 1; s < row.size(); ++s) {
