@@ -7,23 +7,34 @@ namespace bladerow::cli {
 
 std::string ToString(SolverMethod method) {
   switch (method) {
-    case SolverMethod::Automatic: return "automatic";
-    case SolverMethod::EMatrix: return "e-matrix";
-    case SolverMethod::Physical: return "physical";
-    case SolverMethod::Tuned: return "tuned";
+    case SolverMethod::Automatic:
+      return "automatic";
+    case SolverMethod::EMatrix:
+      return "e-matrix";
+    case SolverMethod::Physical:
+      return "physical";
+    case SolverMethod::Tuned:
+      return "tuned";
   }
   return "?";
 }
 
 std::string ToString(SweepParameter parameter) {
   switch (parameter) {
-    case SweepParameter::MistuningLevel: return "mistuning-level";
-    case SweepParameter::Damping: return "damping";
-    case SweepParameter::ZetaH: return "zeta_h";
-    case SweepParameter::ZetaAlpha: return "zeta_alpha";
-    case SweepParameter::ElasticAxis: return "elastic-axis";
-    case SweepParameter::OmegaH: return "omega_h";
-    case SweepParameter::Mu: return "mu";
+    case SweepParameter::MistuningLevel:
+      return "mistuning-level";
+    case SweepParameter::Damping:
+      return "damping";
+    case SweepParameter::ZetaH:
+      return "zeta_h";
+    case SweepParameter::ZetaAlpha:
+      return "zeta_alpha";
+    case SweepParameter::ElasticAxis:
+      return "elastic-axis";
+    case SweepParameter::OmegaH:
+      return "omega_h";
+    case SweepParameter::Mu:
+      return "mu";
   }
   return "?";
 }
@@ -48,7 +59,9 @@ BladeRow build_row(const RunSpec& run, const BladeProperties& tuned_blade) {
   return row;
 }
 
-BladeRow build_row(const RunSpec& run) { return build_row(run, run.blade); }
+BladeRow build_row(const RunSpec& run) {
+  return build_row(run, run.blade);
+}
 
 BladeRow build_tuned_row(const RunSpec& run) {
   BladeRow row = make_tuned_row(run.blades, run.blade, run.dof);
@@ -76,7 +89,8 @@ BladeRow sweep_row(const RunSpec& run, SweepParameter parameter, double value) {
     case SweepParameter::MistuningLevel: {
       const int index = swept_mistuning_index(run);
       if (index < 0)
-        throw std::invalid_argument("a mistuning-level sweep needs exactly one generated mistuning");
+        throw std::invalid_argument(
+            "a mistuning-level sweep needs exactly one generated mistuning");
       RunSpec copy = run;
       copy.mistuning[static_cast<std::size_t>(index)].spec.level = value;
       return build_row(copy);
@@ -85,17 +99,25 @@ BladeRow sweep_row(const RunSpec& run, SweepParameter parameter, double value) {
       blade.zeta_h = value;
       blade.zeta_alpha = value;
       break;
-    case SweepParameter::ZetaH: blade.zeta_h = value; break;
-    case SweepParameter::ZetaAlpha: blade.zeta_alpha = value; break;
-    case SweepParameter::Mu: blade.mu = value; break;
+    case SweepParameter::ZetaH:
+      blade.zeta_h = value;
+      break;
+    case SweepParameter::ZetaAlpha:
+      blade.zeta_alpha = value;
+      break;
+    case SweepParameter::Mu:
+      blade.mu = value;
+      break;
     case SweepParameter::OmegaH:
       blade.omega_h = value * run.omega0.value_or(run.blade.omega_alpha);
       break;
     case SweepParameter::ElasticAxis: {
       const double x_new = blade.x_alpha + blade.a - value;
-      const double r2 = blade.r_alpha * blade.r_alpha - blade.x_alpha * blade.x_alpha + x_new * x_new;
-      if (!(r2 > 0.0)) throw std::invalid_argument("elastic axis " + std::to_string(value) +
-                                                   " gives a non-positive r_alpha^2");
+      const double r2 =
+          blade.r_alpha * blade.r_alpha - blade.x_alpha * blade.x_alpha + x_new * x_new;
+      if (!(r2 > 0.0))
+        throw std::invalid_argument("elastic axis " + std::to_string(value) +
+                                    " gives a non-positive r_alpha^2");
       blade.r_alpha = std::sqrt(r2);
       blade.x_alpha = x_new;
       blade.a = value;

@@ -56,8 +56,8 @@ struct ResponseAnalysis {
   double k = 0.0;
   std::vector<int> engine_orders;
   double omega_min = 0.0, omega_max = 0.0;
-  int points = 201;     ///< uniform grid, both ends included
-  bool refine = true;   ///< add points around every resonance inside the range
+  int points = 201;             ///< uniform grid, both ends included
+  bool refine = true;           ///< add points around every resonance inside the range
   double wake_amplitude = 1.0;  ///< w/V
 };
 
@@ -67,8 +67,8 @@ enum class SweepParameter {
   Damping,         ///< zeta_h = zeta_alpha = value
   ZetaH,
   ZetaAlpha,
-  ElasticAxis,     ///< a = value, c.g. and inertia about it fixed (flutter_sweep.hpp)
-  OmegaH,          ///< omega_h / omega0 = value
+  ElasticAxis,  ///< a = value, c.g. and inertia about it fixed (flutter_sweep.hpp)
+  OmegaH,       ///< omega_h / omega0 = value
   Mu,
 };
 /// "mistuning-level", "damping", "zeta_h", "zeta_alpha", "elastic-axis", "omega_h", "mu".
@@ -84,10 +84,10 @@ struct SweepAnalysis {
 
 /// One mistuning, applied to the row built so far.
 struct Mistuning {
-  MistuningSpec spec;        ///< generated kinds, or Explicit with spec.values
+  MistuningSpec spec;  ///< generated kinds, or Explicit with spec.values
   /// Explicit from a per-blade table: every (field, N values) pair read from the CSV file.
   std::vector<std::pair<BladeField, std::vector<double>>> table;
-  std::string file;          ///< the CSV file (resolved path), if any
+  std::string file;  ///< the CSV file (resolved path), if any
 };
 
 /// One fully resolved row to run: the base case, or base + one variant.
@@ -113,8 +113,8 @@ struct RunSpec {
 };
 
 struct Case {
-  std::string path;    ///< as given on the command line
-  std::string text;    ///< the file's contents (recorded in results.json)
+  std::string path;  ///< as given on the command line
+  std::string text;  ///< the file's contents (recorded in results.json)
   std::string title;
   std::string description;
   std::vector<RunSpec> runs;  ///< the base case alone, or one per variant

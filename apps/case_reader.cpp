@@ -54,17 +54,26 @@ int edit_distance(const std::string& a, const std::string& b) {
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::table: return "a table";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a float";
-    case toml::node_type::boolean: return "a boolean";
-    default: return "a date/time";
+    case toml::node_type::table:
+      return "a table";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a float";
+    case toml::node_type::boolean:
+      return "a boolean";
+    default:
+      return "a date/time";
   }
 }
 
-int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+int line_of(const toml::node& n) {
+  return static_cast<int>(n.source().begin.line);
+}
 
 /// A value found in one of the layers of a scope.
 struct Found {
@@ -75,10 +84,10 @@ struct Found {
 
 /// A table as seen through the layers (variant first, then base).
 struct Scope {
-  std::string path;                                   ///< dotted, for messages ("" = root)
+  std::string path;                                        ///< dotted, for messages ("" = root)
   std::vector<std::pair<const toml::table*, int>> layers;  ///< (table, layer), priority order
-  int anchor_line = 1;    ///< where "missing" is reported
-  int anchor_layer = -1;  ///< and in which layer
+  int anchor_line = 1;                                     ///< where "missing" is reported
+  int anchor_layer = -1;                                   ///< and in which layer
 
   std::string field(const std::string& key) const { return path.empty() ? key : path + "." + key; }
   bool empty() const { return layers.empty(); }
@@ -234,8 +243,8 @@ class Reader {
     const long long v = i->get();
     if (v < lo || v > hi) {
       error(line_of(n), field,
-            "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                "], got " + std::to_string(v),
+            "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                std::to_string(v),
             layer);
       return std::nullopt;
     }
@@ -359,24 +368,30 @@ class Reader {
 
 // ---- the sections -------------------------------------------------------------------------
 
-const std::vector<std::string> kRootKeys = {"title", "description", "row", "blade", "mistuning",
-                                            "aero", "solver", "modes", "rootlocus", "flutter",
-                                            "response", "sweep", "variants"};
-const std::vector<std::string> kVariantKeys = {"name", "label", "row", "blade", "mistuning",
-                                               "aero", "solver", "modes", "rootlocus",
-                                               "flutter", "response", "sweep"};
+const std::vector<std::string> kRootKeys = {
+    "title", "description", "row",     "blade",    "mistuning", "aero",    "solver",
+    "modes", "rootlocus",   "flutter", "response", "sweep",     "variants"};
+const std::vector<std::string> kVariantKeys = {"name",      "label",   "row",      "blade",
+                                               "mistuning", "aero",    "solver",   "modes",
+                                               "rootlocus", "flutter", "response", "sweep"};
 const std::vector<std::string> kDofNames = {"coupled", "torsion-only", "bending-only"};
 const std::vector<std::string> kSolverNames = {"automatic", "e-matrix", "physical", "tuned"};
-const std::vector<std::string> kKindNames = {"none", "alternating", "random-normal",
-                                             "rogue-blade", "explicit"};
+const std::vector<std::string> kKindNames = {"none", "alternating", "random-normal", "rogue-blade",
+                                             "explicit"};
 const std::vector<std::string> kScaleNames = {"relative", "absolute"};
 const std::vector<std::string> kSpacingNames = {"logarithmic", "linear"};
 const std::vector<std::string> kFieldNames = {"mu",      "r_alpha",     "x_alpha", "a",
                                               "omega_h", "omega_alpha", "zeta_h",  "zeta_alpha"};
 
-bool positive(double v) { return v > 0.0; }
-bool non_negative(double v) { return v >= 0.0; }
-bool any(double) { return true; }
+bool positive(double v) {
+  return v > 0.0;
+}
+bool non_negative(double v) {
+  return v >= 0.0;
+}
+bool any(double) {
+  return true;
+}
 
 void read_row(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   const Scope s = r.child(root, "row");
@@ -386,22 +401,31 @@ void read_row(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
     return;
   }
   r.check_keys(s, {"blades", "gap_chord", "stagger_deg", "dof", "omega0"});
-  if (const auto n = r.integer(s, "blades", true, 2, kMaxBlades)) run.blades = static_cast<int>(*n);
-  else ok = false;
-  if (const auto v = r.real(s, "gap_chord", true, positive, "must be > 0")) run.geometry.gap_chord = *v;
-  else ok = false;
-  if (const auto v = r.real(s, "stagger_deg", true, [](double x) { return std::abs(x) < 90.0; },
-                            "must satisfy |stagger_deg| < 90")) {
+  if (const auto n = r.integer(s, "blades", true, 2, kMaxBlades))
+    run.blades = static_cast<int>(*n);
+  else
+    ok = false;
+  if (const auto v = r.real(s, "gap_chord", true, positive, "must be > 0"))
+    run.geometry.gap_chord = *v;
+  else
+    ok = false;
+  if (const auto v = r.real(
+          s, "stagger_deg", true, [](double x) { return std::abs(x) < 90.0; },
+          "must satisfy |stagger_deg| < 90")) {
     run.stagger_deg = *v;
     run.geometry.stagger = *v * kPi / 180.0;
   } else {
     ok = false;
   }
-  if (const auto i = r.choice(s, "dof", true, kDofNames)) run.dof = DofModelFromString(kDofNames[*i]);
-  else ok = false;
+  if (const auto i = r.choice(s, "dof", true, kDofNames))
+    run.dof = DofModelFromString(kDofNames[*i]);
+  else
+    ok = false;
   if (s.find("omega0")) {
-    if (const auto v = r.real(s, "omega0", false, positive, "must be > 0")) run.omega0 = *v;
-    else ok = false;
+    if (const auto v = r.real(s, "omega0", false, positive, "must be > 0"))
+      run.omega0 = *v;
+    else
+      ok = false;
   }
 }
 
@@ -416,8 +440,10 @@ void read_blade(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   BladeProperties& b = run.blade;
   const auto get = [&](const char* key, bool required, auto pred, const char* rule, double& out) {
     if (!s.find(key) && !required) return;
-    if (const auto v = r.real(s, key, required, pred, rule)) out = *v;
-    else ok = false;
+    if (const auto v = r.real(s, key, required, pred, rule))
+      out = *v;
+    else
+      ok = false;
   };
   get("mu", true, positive, "must be > 0", b.mu);
   get("r_alpha", true, positive, "must be > 0", b.r_alpha);
@@ -431,7 +457,8 @@ void read_blade(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
     const Found f = s.find("x_alpha") ? s.find("x_alpha") : s.find("r_alpha");
     r.error(f, s.field(s.find("x_alpha") ? "x_alpha" : "r_alpha"),
             "the section mass matrix must be positive definite: need r_alpha^2 > x_alpha^2 "
-            "(r_alpha = " + fmt(b.r_alpha) + ", x_alpha = " + fmt(b.x_alpha) + ")");
+            "(r_alpha = " +
+                fmt(b.r_alpha) + ", x_alpha = " + fmt(b.x_alpha) + ")");
     ok = false;
   }
 }
@@ -439,8 +466,8 @@ void read_blade(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
 /// A CSV table of per-blade values: optional `blade` column, then blade-field columns.
 /// `only_column` non-empty: read that column alone (other columns ignored).
 /// Problems are reported as `CSVFILE:LINE: column X: what is wrong`.
-bool read_blade_csv(Reader& r, const std::string& path, int blades,
-                    const std::string& only_column, BladeField only_field, Mistuning& m) {
+bool read_blade_csv(Reader& r, const std::string& path, int blades, const std::string& only_column,
+                    BladeField only_field, Mistuning& m) {
   std::ifstream in(path);
   const auto fail = [&](int line, const std::string& what) {
     r.problems().push_back(path + ":" + std::to_string(line) + ": " + what);
@@ -463,7 +490,8 @@ bool read_blade_csv(Reader& r, const std::string& path, int blades,
   };
   while (std::getline(in, line)) {
     ++line_no;
-    if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
+    if (line.find_first_not_of(" \t\r") == std::string::npos ||
+        line[line.find_first_not_of(" \t")] == '#')
       continue;
     header = split(line);
     break;
@@ -518,11 +546,14 @@ bool read_blade_csv(Reader& r, const std::string& path, int blades,
       if (!parse(blade_col, v)) return false;
       if (v != std::floor(v) || v < 0 || v >= blades)
         return fail(line_no, "column blade: " + cells[static_cast<std::size_t>(blade_col)] +
-                                 " is not a blade index in [0, " + std::to_string(blades - 1) + "]");
+                                 " is not a blade index in [0, " + std::to_string(blades - 1) +
+                                 "]");
       s = static_cast<int>(v);
     }
-    if (s >= blades) return fail(line_no, "more than " + std::to_string(blades) + " data rows (N = blades)");
-    if (seen[static_cast<std::size_t>(s)]) return fail(line_no, "blade " + std::to_string(s) + " listed twice");
+    if (s >= blades)
+      return fail(line_no, "more than " + std::to_string(blades) + " data rows (N = blades)");
+    if (seen[static_cast<std::size_t>(s)])
+      return fail(line_no, "blade " + std::to_string(s) + " listed twice");
     seen[static_cast<std::size_t>(s)] = true;
     for (std::size_t c = 0; c < columns.size(); ++c)
       if (!parse(columns[c].first, values[c][static_cast<std::size_t>(s)])) return false;
@@ -531,7 +562,8 @@ bool read_blade_csv(Reader& r, const std::string& path, int blades,
   if (rows != blades)
     return fail(line_no, std::to_string(rows) + " data rows, need one per blade (" +
                              std::to_string(blades) + ")");
-  for (std::size_t c = 0; c < columns.size(); ++c) m.table.emplace_back(columns[c].second, values[c]);
+  for (std::size_t c = 0; c < columns.size(); ++c)
+    m.table.emplace_back(columns[c].second, values[c]);
   return true;
 }
 
@@ -541,8 +573,8 @@ std::string directory_of(const std::string& path) {
 }
 
 void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning& m, bool& ok) {
-  r.check_keys(s, {"kind", "property", "scale", "level", "seed", "blade", "values", "file",
-                   "column"});
+  r.check_keys(s,
+               {"kind", "property", "scale", "level", "seed", "blade", "values", "file", "column"});
   const auto kind = r.choice(s, "kind", true, kKindNames);
   if (!kind) {
     ok = false;
@@ -554,13 +586,23 @@ void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning
   // changes the kind may leave the base's other keys behind: those are ignored).
   std::vector<std::string> applies = {"kind"};
   switch (m.spec.kind) {
-    case MistuningKind::None: break;
-    case MistuningKind::Alternating: applies = {"kind", "property", "scale", "level"}; break;
-    case MistuningKind::RandomNormal: applies = {"kind", "property", "scale", "level", "seed"}; break;
-    case MistuningKind::RogueBlade: applies = {"kind", "property", "scale", "level", "blade"}; break;
-    case MistuningKind::Explicit: applies = {"kind", "property", "values", "file", "column"}; break;
+    case MistuningKind::None:
+      break;
+    case MistuningKind::Alternating:
+      applies = {"kind", "property", "scale", "level"};
+      break;
+    case MistuningKind::RandomNormal:
+      applies = {"kind", "property", "scale", "level", "seed"};
+      break;
+    case MistuningKind::RogueBlade:
+      applies = {"kind", "property", "scale", "level", "blade"};
+      break;
+    case MistuningKind::Explicit:
+      applies = {"kind", "property", "values", "file", "column"};
+      break;
   }
-  for (const char* key : {"property", "scale", "level", "seed", "blade", "values", "file", "column"}) {
+  for (const char* key :
+       {"property", "scale", "level", "seed", "blade", "values", "file", "column"}) {
     const Found f = s.find(key);
     if (f && f.layer == kind_layer &&
         std::find(applies.begin(), applies.end(), key) == applies.end()) {
@@ -596,8 +638,10 @@ void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning
         ok = false;
     }
     if (m.spec.kind == MistuningKind::RogueBlade && run.blades >= 2) {
-      if (const auto v = r.integer(s, "blade", true, 0, run.blades - 1)) m.spec.blade = static_cast<int>(*v);
-      else ok = false;
+      if (const auto v = r.integer(s, "blade", true, 0, run.blades - 1))
+        m.spec.blade = static_cast<int>(*v);
+      else
+        ok = false;
     }
     return;
   }
@@ -652,7 +696,9 @@ void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning
       try {
         m.spec.field = BladeFieldFromString(column);
       } catch (const std::invalid_argument&) {
-        r.missing(s, "property", "missing: column '" + column + "' is not a property name, say which property it sets");
+        r.missing(
+            s, "property",
+            "missing: column '" + column + "' is not a property name, say which property it sets");
         ok = false;
         return;
       }
@@ -661,7 +707,8 @@ void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning
     column = ToString(m.spec.field);  // the property's own column
   }
   if (run.blades < 2) return;  // reported with [row]
-  const std::string resolved = (!file->empty() && file->front() == '/') ? *file : directory_of(r.file()) + *file;
+  const std::string resolved =
+      (!file->empty() && file->front() == '/') ? *file : directory_of(r.file()) + *file;
   m.file = resolved;
   if (!std::ifstream(resolved)) {
     r.error(s.find("file"), s.field("file"), "cannot read '" + resolved + "'");
@@ -709,8 +756,10 @@ void read_aero_and_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) 
   const Scope aero = r.child(root, "aero");
   r.check_keys(aero, {"terms"});
   if (aero.find("terms")) {
-    if (const auto t = r.integer(aero, "terms", false, 0, 400)) run.aero.terms = static_cast<int>(*t);
-    else ok = false;
+    if (const auto t = r.integer(aero, "terms", false, 0, 400))
+      run.aero.terms = static_cast<int>(*t);
+    else
+      ok = false;
   }
   const Scope solver = r.child(root, "solver");
   r.check_keys(solver, {"method"});
@@ -724,22 +773,30 @@ void read_aero_and_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) 
 
 bool read_k_range(Reader& r, const Scope& s, KRange& range) {
   bool ok = true;
-  if (const auto v = r.real(s, "k_min", true, positive, "must be > 0")) range.k_min = *v;
-  else ok = false;
-  if (const auto v = r.real(s, "k_max", true, positive, "must be > 0")) range.k_max = *v;
-  else ok = false;
+  if (const auto v = r.real(s, "k_min", true, positive, "must be > 0"))
+    range.k_min = *v;
+  else
+    ok = false;
+  if (const auto v = r.real(s, "k_max", true, positive, "must be > 0"))
+    range.k_max = *v;
+  else
+    ok = false;
   if (ok && !(range.k_max > range.k_min)) {
     r.error(s.find("k_max"), s.field("k_max"),
             "must be > k_min (" + fmt(range.k_min) + "), got " + fmt(range.k_max));
     ok = false;
   }
   if (s.find("k_points")) {
-    if (const auto n = r.integer(s, "k_points", false, 2, kMaxKPoints)) range.k_points = static_cast<int>(*n);
-    else ok = false;
+    if (const auto n = r.integer(s, "k_points", false, 2, kMaxKPoints))
+      range.k_points = static_cast<int>(*n);
+    else
+      ok = false;
   }
   if (s.find("spacing")) {
-    if (const auto i = r.choice(s, "spacing", false, kSpacingNames)) range.logarithmic = *i == 0;
-    else ok = false;
+    if (const auto i = r.choice(s, "spacing", false, kSpacingNames))
+      range.logarithmic = *i == 0;
+    else
+      ok = false;
   }
   return ok;
 }
@@ -749,8 +806,10 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   if (const Scope s = r.child(root, "modes"); !s.empty()) {
     r.check_keys(s, {"k"});
     ModesAnalysis a;
-    if (const auto k = r.real_list(s, "k", true, positive, "must be > 0", 1000)) a.k = *k;
-    else ok = false;
+    if (const auto k = r.real_list(s, "k", true, positive, "must be > 0", 1000))
+      a.k = *k;
+    else
+      ok = false;
     run.modes = a;
   }
   if (const Scope s = r.child(root, "rootlocus"); !s.empty()) {
@@ -766,11 +825,13 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
     run.flutter = a;
   }
   if (const Scope s = r.child(root, "response"); !s.empty()) {
-    r.check_keys(s, {"k", "engine_orders", "omega_min", "omega_max", "points", "refine",
-                     "wake_amplitude"});
+    r.check_keys(
+        s, {"k", "engine_orders", "omega_min", "omega_max", "points", "refine", "wake_amplitude"});
     ResponseAnalysis a;
-    if (const auto v = r.real(s, "k", true, positive, "must be > 0")) a.k = *v;
-    else ok = false;
+    if (const auto v = r.real(s, "k", true, positive, "must be > 0"))
+      a.k = *v;
+    else
+      ok = false;
     if (run.blades >= 2) {
       if (const auto orders = r.integer_list(s, "engine_orders", true, 0, run.blades - 1)) {
         std::set<long long> unique(orders->begin(), orders->end());
@@ -783,24 +844,34 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
         ok = false;
       }
     }
-    if (const auto v = r.real(s, "omega_min", true, positive, "must be > 0")) a.omega_min = *v;
-    else ok = false;
-    if (const auto v = r.real(s, "omega_max", true, positive, "must be > 0")) a.omega_max = *v;
-    else ok = false;
+    if (const auto v = r.real(s, "omega_min", true, positive, "must be > 0"))
+      a.omega_min = *v;
+    else
+      ok = false;
+    if (const auto v = r.real(s, "omega_max", true, positive, "must be > 0"))
+      a.omega_max = *v;
+    else
+      ok = false;
     if (a.omega_min > 0 && a.omega_max > 0 && !(a.omega_max > a.omega_min)) {
       r.error(s.find("omega_max"), s.field("omega_max"),
               "must be > omega_min (" + fmt(a.omega_min) + "), got " + fmt(a.omega_max));
       ok = false;
     }
     if (s.find("points")) {
-      if (const auto n = r.integer(s, "points", false, 2, kMaxResponsePoints)) a.points = static_cast<int>(*n);
-      else ok = false;
+      if (const auto n = r.integer(s, "points", false, 2, kMaxResponsePoints))
+        a.points = static_cast<int>(*n);
+      else
+        ok = false;
     }
-    if (const auto b = r.boolean(s, "refine")) a.refine = *b;
-    else if (s.find("refine")) ok = false;
+    if (const auto b = r.boolean(s, "refine"))
+      a.refine = *b;
+    else if (s.find("refine"))
+      ok = false;
     if (s.find("wake_amplitude")) {
-      if (const auto v = r.real(s, "wake_amplitude", false, positive, "must be > 0")) a.wake_amplitude = *v;
-      else ok = false;
+      if (const auto v = r.real(s, "wake_amplitude", false, positive, "must be > 0"))
+        a.wake_amplitude = *v;
+      else
+        ok = false;
     }
     run.response = a;
   }
@@ -813,8 +884,10 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
       a.parameter = static_cast<SweepParameter>(*i);
     else
       ok = false;
-    if (const auto v = r.real_list(s, "values", true, any, "", 10000)) a.values = *v;
-    else ok = false;
+    if (const auto v = r.real_list(s, "values", true, any, "", 10000))
+      a.values = *v;
+    else
+      ok = false;
     ok &= read_k_range(r, s, a.range);
     run.sweep = a;
   }
@@ -829,8 +902,9 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   }
   const auto line_of_table = [&](const char* key) { return root.find(key); };
   if (run.modes && run.rootlocus) {
-    r.error(line_of_table("rootlocus"), root.field("rootlocus"),
-            "[modes] and [rootlocus] both write eigenvalues.csv: use one per case (or per variant)");
+    r.error(
+        line_of_table("rootlocus"), root.field("rootlocus"),
+        "[modes] and [rootlocus] both write eigenvalues.csv: use one per case (or per variant)");
     ok = false;
   }
   if (run.flutter && run.sweep) {
@@ -897,7 +971,8 @@ bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   if (!std::isalnum(static_cast<unsigned char>(name.front()))) return false;
   for (const char c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-' && c != '+')
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '_' && c != '-' &&
+        c != '+')
       return false;
   return true;
 }
@@ -926,8 +1001,8 @@ Case read_case(const std::string& path) {
   try {
     doc = toml::parse(c.text, path);
   } catch (const toml::parse_error& e) {
-    throw CaseError({path + ":" + std::to_string(e.source().begin.line) + ": toml: " +
-                     std::string(e.description())});
+    throw CaseError({path + ":" + std::to_string(e.source().begin.line) +
+                     ": toml: " + std::string(e.description())});
   }
 
   Reader r(path);
@@ -968,8 +1043,9 @@ Case read_case(const std::string& path) {
       std::string shown = name.value_or(path_i);
       if (name && !valid_name(*name)) {
         r.error(one.find("name"), one.field("name"),
-                "'" + *name + "' is not a folder name: letters, digits, '.', '_', '-', '+', "
-                "starting with a letter or digit, at most 64 characters");
+                "'" + *name +
+                    "' is not a folder name: letters, digits, '.', '_', '-', '+', "
+                    "starting with a letter or digit, at most 64 characters");
       } else if (name && !names.insert(*name).second) {
         r.error(one.find("name"), one.field("name"), "'" + *name + "' is used by two variants");
       }

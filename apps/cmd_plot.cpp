@@ -27,7 +27,8 @@ std::string find_script() {
   std::error_code ec;
   const fs::path self = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
-    const fs::path installed = self.parent_path().parent_path() / "share" / "bladerow" / "plot_results.py";
+    const fs::path installed =
+        self.parent_path().parent_path() / "share" / "bladerow" / "plot_results.py";
     if (fs::exists(installed)) return installed.string();
   }
   return BLADEROW_SOURCE_PLOT_SCRIPT;

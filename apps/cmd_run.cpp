@@ -95,7 +95,8 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   const std::string case_path = p.positional().front();
   const Case c = read_case(case_path);  // CaseError: exit 2, nothing written
 
-  const fs::path target = p.has("--output") ? fs::path(p.value("--output")) : fs::path(default_output(case_path));
+  const fs::path target =
+      p.has("--output") ? fs::path(p.value("--output")) : fs::path(default_output(case_path));
   const bool force = p.has("--force");
   std::error_code ec;
   const bool exists = fs::exists(fs::symlink_status(target, ec));
@@ -125,7 +126,8 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
     j.value("text", c.text);
     j.end_object();
     j.begin_object("flutter_backend");
-    j.value("name", FlutterEngine::backend_name()).value("description", FlutterEngine::backend_description());
+    j.value("name", FlutterEngine::backend_name())
+        .value("description", FlutterEngine::backend_description());
     j.end_object();
     describe_conventions(j);
     describe_tables(j);
@@ -136,7 +138,8 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
       run_one(c, run, dir, progress, j);
     }
     j.end_array();
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     j.value("seconds", seconds);
     j.end_object();
     write_text(tmp + "/results.json", j.str());

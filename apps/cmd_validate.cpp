@@ -8,11 +8,12 @@
 namespace bladerow::cli {
 
 int run_validate(const std::vector<std::string>& args, std::ostream& out) {
-  PositionalArgs p("bladerow validate", "bladerow validate CASE.toml",
-                   "Checks a case file (docs/app.md) without running it: every field's type and\n"
-                   "range, unknown keys, required fields, and the rows the library will build.\n"
-                   "Prints one line per problem as FILE:LINE: FIELD: what is wrong, exit status 2;\n"
-                   "or a summary of the runs and analyses, exit status 0.");
+  PositionalArgs p(
+      "bladerow validate", "bladerow validate CASE.toml",
+      "Checks a case file (docs/app.md) without running it: every field's type and\n"
+      "range, unknown keys, required fields, and the rows the library will build.\n"
+      "Prints one line per problem as FILE:LINE: FIELD: what is wrong, exit status 2;\n"
+      "or a summary of the runs and analyses, exit status 0.");
   p.positionals(1, {"CASE.toml"});
   p.parse(args);
   if (p.help_requested()) {
@@ -24,14 +25,16 @@ int run_validate(const std::vector<std::string>& args, std::ostream& out) {
   if (!c.title.empty()) out << " (" << c.title << ")";
   out << "\n";
   for (const RunSpec& run : c.runs) {
-    out << "  " << (run.name.empty() ? std::string("case") : "variant " + run.name) << ": N = "
-        << run.blades << ", " << ToString(run.dof) << ", " << run.mistuning.size()
+    out << "  " << (run.name.empty() ? std::string("case") : "variant " + run.name)
+        << ": N = " << run.blades << ", " << ToString(run.dof) << ", " << run.mistuning.size()
         << " mistuning(s); analyses:";
     if (run.modes) out << " modes";
     if (run.rootlocus) out << " rootlocus";
     if (run.flutter) out << " flutter";
     if (run.response) out << " response";
-    if (run.sweep) out << " sweep(" << ToString(run.sweep->parameter) << ", " << run.sweep->values.size() << " values)";
+    if (run.sweep)
+      out << " sweep(" << ToString(run.sweep->parameter) << ", " << run.sweep->values.size()
+          << " values)";
     out << "\n";
   }
   return kExitOk;

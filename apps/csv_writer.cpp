@@ -51,7 +51,9 @@ CsvWriter& CsvWriter::add(long v) {
   return *this;
 }
 
-CsvWriter& CsvWriter::add(int v) { return add(static_cast<long>(v)); }
+CsvWriter& CsvWriter::add(int v) {
+  return add(static_cast<long>(v));
+}
 
 CsvWriter& CsvWriter::add(const std::string& v) {
   cell(v.data(), v.size());

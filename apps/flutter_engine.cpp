@@ -23,9 +23,12 @@ EigenResult solve_with(SolverMethod method, const BladeRow& row, const AeroTable
   switch (method) {
     case SolverMethod::Automatic:
       return is_tuned(row) ? eigen_tuned(row, table) : eigen_e_matrix(row, table);
-    case SolverMethod::EMatrix: return eigen_e_matrix(row, table);
-    case SolverMethod::Physical: return eigen_physical(row, table);
-    case SolverMethod::Tuned: return eigen_tuned(row, table);
+    case SolverMethod::EMatrix:
+      return eigen_e_matrix(row, table);
+    case SolverMethod::Physical:
+      return eigen_physical(row, table);
+    case SolverMethod::Tuned:
+      return eigen_tuned(row, table);
   }
   throw std::logic_error("unknown solver method");
 }
@@ -48,10 +51,14 @@ std::string status_line(const FlutterOutcome& o, const KRange& range) {
 
 std::string FlutterEngine::eigen_solver_name(SolverMethod method, const BladeRow& row) {
   switch (method) {
-    case SolverMethod::Automatic: return is_tuned(row) ? "tuned" : "dense-e-matrix";
-    case SolverMethod::EMatrix: return "dense-e-matrix";
-    case SolverMethod::Physical: return "dense-physical";
-    case SolverMethod::Tuned: return "tuned";
+    case SolverMethod::Automatic:
+      return is_tuned(row) ? "tuned" : "dense-e-matrix";
+    case SolverMethod::EMatrix:
+      return "dense-e-matrix";
+    case SolverMethod::Physical:
+      return "dense-physical";
+    case SolverMethod::Tuned:
+      return "tuned";
   }
   return "?";
 }
@@ -72,17 +79,27 @@ struct FlutterEngine::Impl {
     o.spacing = range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
     EigenBackend backend = EigenBackend::Automatic;
     switch (method) {
-      case SolverMethod::Automatic: backend = EigenBackend::Automatic; break;
-      case SolverMethod::EMatrix: backend = EigenBackend::DenseEMatrix; break;
-      case SolverMethod::Physical: backend = EigenBackend::DensePhysical; break;
-      case SolverMethod::Tuned: backend = EigenBackend::Tuned; break;
+      case SolverMethod::Automatic:
+        backend = EigenBackend::Automatic;
+        break;
+      case SolverMethod::EMatrix:
+        backend = EigenBackend::DenseEMatrix;
+        break;
+      case SolverMethod::Physical:
+        backend = EigenBackend::DensePhysical;
+        break;
+      case SolverMethod::Tuned:
+        backend = EigenBackend::Tuned;
+        break;
     }
     o.eigen = make_eigen_strategy(backend);
     return o;
   }
 };
 
-std::string FlutterEngine::backend_name() { return "library"; }
+std::string FlutterEngine::backend_name() {
+  return "library";
+}
 std::string FlutterEngine::backend_description() {
   return "bladerow::compute_root_locus / bladerow::find_flutter (lib/include/bladerow/flutter/): "
          "branches tracked by eigenvalue prediction and mode overlap with step halving, the "
@@ -94,9 +111,15 @@ FlutterEngine::FlutterEngine(const CascadeGeometry& geometry, int blades, double
     : impl_(std::make_unique<Impl>(geometry, blades, reference_axis, options, method)) {}
 FlutterEngine::~FlutterEngine() = default;
 
-const AeroTable& FlutterEngine::table(double k) { return impl_->cache.table(k); }
-int FlutterEngine::aero_evaluations() const { return impl_->cache.evaluations(); }
-double FlutterEngine::aero_seconds() const { return impl_->cache.seconds(); }
+const AeroTable& FlutterEngine::table(double k) {
+  return impl_->cache.table(k);
+}
+int FlutterEngine::aero_evaluations() const {
+  return impl_->cache.evaluations();
+}
+double FlutterEngine::aero_seconds() const {
+  return impl_->cache.seconds();
+}
 
 Locus FlutterEngine::root_locus(const BladeRow& row, const KRange& range) {
   const RootLocus l = compute_root_locus(row, impl_->cache, impl_->locus_options(range));
@@ -119,9 +142,15 @@ FlutterOutcome FlutterEngine::flutter(const BladeRow& row, const KRange& range) 
   FlutterOutcome out;
   out.eigen_solves = s.eigen_solves;
   switch (s.status) {
-    case FlutterStatus::Flutter: out.status = "flutter"; break;
-    case FlutterStatus::StableOverRange: out.status = "stable-in-range"; break;
-    default: out.status = ToString(s.status); break;
+    case FlutterStatus::Flutter:
+      out.status = "flutter";
+      break;
+    case FlutterStatus::StableOverRange:
+      out.status = "stable-in-range";
+      break;
+    default:
+      out.status = ToString(s.status);
+      break;
   }
   for (const FlutterCrossing& c : s.crossings)
     out.crossings.push_back({c.branch, c.direction == CrossingDirection::Onset, c.k, c.nu_bar,
@@ -140,7 +169,6 @@ FlutterOutcome FlutterEngine::flutter(const BladeRow& row, const KRange& range) 
   out.report = status_line(out, range);
   return out;
 }
-
 
 EigenResult FlutterEngine::eigen(const BladeRow& row, double k, std::string* used) {
   if (used) *used = eigen_solver_name(impl_->method, row);

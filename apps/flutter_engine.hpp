@@ -54,7 +54,7 @@ struct FlutterOutcome {
   std::string status;
   double k_F = kNaN, nu_F = kNaN, V_F = kNaN, omega_F = kNaN;
   int dominant_r = -1;
-  Eigenmode mode;        ///< the flutter mode (when status is flutter or not-converged)
+  Eigenmode mode;  ///< the flutter mode (when status is flutter or not-converged)
   bool has_mode = false;
   std::vector<Crossing> crossings;  ///< every crossing found, by speed ascending
   int eigen_solves = 0;

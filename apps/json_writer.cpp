@@ -12,11 +12,21 @@ std::string JsonWriter::quote(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (ch) {
-      case '"': q += "\\\""; break;
-      case '\\': q += "\\\\"; break;
-      case '\n': q += "\\n"; break;
-      case '\r': q += "\\r"; break;
-      case '\t': q += "\\t"; break;
+      case '"':
+        q += "\\\"";
+        break;
+      case '\\':
+        q += "\\\\";
+        break;
+      case '\n':
+        q += "\\n";
+        break;
+      case '\r':
+        q += "\\r";
+        break;
+      case '\t':
+        q += "\\t";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -82,7 +92,9 @@ JsonWriter& JsonWriter::value(const std::string& key, double v) {
   return *this;
 }
 
-JsonWriter& JsonWriter::value(const std::string& key, int v) { return value(key, static_cast<long>(v)); }
+JsonWriter& JsonWriter::value(const std::string& key, int v) {
+  return value(key, static_cast<long>(v));
+}
 
 JsonWriter& JsonWriter::value(const std::string& key, long v) {
   prefix(key);

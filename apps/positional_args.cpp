@@ -69,7 +69,8 @@ void PositionalArgs::parse(const std::vector<std::string>& args) {
       if (i + 1 == args.size()) fail("option " + a + " needs a value " + item->metavar);
       value = args[++i];
     }
-    if (item->takes_value && value.empty()) fail("option " + a + " needs a non-empty value " + item->metavar);
+    if (item->takes_value && value.empty())
+      fail("option " + a + " needs a non-empty value " + item->metavar);
     if (!values_.emplace(item->name, value).second) fail("option " + item->name + " given twice");
   }
   if (positional_.size() < count_)
@@ -87,7 +88,8 @@ void PositionalArgs::print_help(std::ostream& out) const {
   };
   for (const Item& i : items_) width = std::max(width, label(i).size());
   for (const Item& i : items_)
-    out << "  " << std::left << std::setw(static_cast<int>(width)) << label(i) << "  " << i.help << "\n";
+    out << "  " << std::left << std::setw(static_cast<int>(width)) << label(i) << "  " << i.help
+        << "\n";
   out << "  " << std::left << std::setw(static_cast<int>(width)) << "-h, --help"
       << "  show this help and exit\n";
 }

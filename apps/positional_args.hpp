@@ -17,7 +17,8 @@ class PositionalArgs {
   /// A flag (no value), e.g. "--quiet". `alias` is an optional short form ("-q").
   PositionalArgs& flag(std::string name, std::string alias, std::string help);
   /// An option with a value, e.g. "--output" with alias "-o" and metavar "DIR".
-  PositionalArgs& option(std::string name, std::string alias, std::string metavar, std::string help);
+  PositionalArgs& option(std::string name, std::string alias, std::string metavar,
+                         std::string help);
   /// Exactly `count` positional arguments named in `usage`.
   PositionalArgs& positionals(std::size_t count, std::vector<std::string> names);
 

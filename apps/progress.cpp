@@ -11,11 +11,13 @@ namespace {
 
 volatile std::sig_atomic_t g_interrupted = 0;
 
-extern "C" void on_signal(int) { g_interrupted = 1; }
+extern "C" void on_signal(int) {
+  g_interrupted = 1;
+}
 
-constexpr double kShowAfter = 1.0;     // seconds before anything is shown
-constexpr double kTtyPeriod = 0.1;     // bar redraw period
-constexpr double kPlainPeriod = 5.0;   // plain line period
+constexpr double kShowAfter = 1.0;    // seconds before anything is shown
+constexpr double kTtyPeriod = 0.1;    // bar redraw period
+constexpr double kPlainPeriod = 5.0;  // plain line period
 
 }  // namespace
 
@@ -24,11 +26,16 @@ void install_interrupt_handlers() {
   std::signal(SIGTERM, on_signal);
 }
 
-bool interrupt_requested() { return g_interrupted != 0; }
+bool interrupt_requested() {
+  return g_interrupted != 0;
+}
 
 Progress::Progress(bool quiet, double total_units)
-    : quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(std::max(total_units, 1.0)),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+    : quiet_(quiet),
+      tty_(isatty(STDERR_FILENO) != 0),
+      total_(std::max(total_units, 1.0)),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
 
 Progress::~Progress() {
   if (shown_ && tty_) {

@@ -27,32 +27,46 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-std::string join_path(const std::string& dir, const std::string& file) { return dir + "/" + file; }
+std::string join_path(const std::string& dir, const std::string& file) {
+  return dir + "/" + file;
+}
 
-std::string prefix(const RunSpec& run) { return run.name.empty() ? std::string() : run.name + ": "; }
+std::string prefix(const RunSpec& run) {
+  return run.name.empty() ? std::string() : run.name + ": ";
+}
 
-const std::vector<std::string> kEigenColumns = {"k",       "mode",   "gamma_re",  "gamma_im",
-                                                "mu_bar",  "nu_bar", "dominant_r"};
-const std::vector<std::string> kShapeColumns = {"k", "mode", "blade", "h_re", "h_im", "alpha_re", "alpha_im"};
+const std::vector<std::string> kEigenColumns = {"k",      "mode",   "gamma_re",  "gamma_im",
+                                                "mu_bar", "nu_bar", "dominant_r"};
+const std::vector<std::string> kShapeColumns = {"k",    "mode",     "blade",   "h_re",
+                                                "h_im", "alpha_re", "alpha_im"};
 const std::vector<std::string> kIbpaColumns = {"k", "mode", "r", "magnitude"};
-const std::vector<std::string> kFlutterColumns = {"parameter", "value", "k_F", "nu_F",
-                                                  "V_F", "omega_F", "dominant_r", "status"};
-const std::vector<std::string> kCrossingColumns = {"parameter", "value", "branch", "direction", "k",
-                                                   "nu_bar", "V", "mu_bar", "dominant_r", "converged"};
-const std::vector<std::string> kFlutterModeColumns = {"parameter", "value", "blade", "h_re",
-                                                      "h_im", "alpha_re", "alpha_im"};
-const std::vector<std::string> kResponseColumns = {"R", "k", "omega_ratio", "blade", "h_re",
-                                                   "h_im", "alpha_re", "alpha_im"};
-const std::vector<std::string> kPeakColumns = {"R", "row", "dof", "omega_ratio", "blade", "amplitude"};
-const std::vector<std::string> kBladeColumns = {"blade",   "mu",          "r_alpha", "x_alpha", "a",
-                                                "omega_h", "omega_alpha", "zeta_h",  "zeta_alpha"};
+const std::vector<std::string> kFlutterColumns = {"parameter", "value",   "k_F",        "nu_F",
+                                                  "V_F",       "omega_F", "dominant_r", "status"};
+const std::vector<std::string> kCrossingColumns = {"parameter",  "value",    "branch", "direction",
+                                                   "k",          "nu_bar",   "V",      "mu_bar",
+                                                   "dominant_r", "converged"};
+const std::vector<std::string> kFlutterModeColumns = {"parameter", "value",    "blade",   "h_re",
+                                                      "h_im",      "alpha_re", "alpha_im"};
+const std::vector<std::string> kResponseColumns = {"R",    "k",    "omega_ratio", "blade",
+                                                   "h_re", "h_im", "alpha_re",    "alpha_im"};
+const std::vector<std::string> kPeakColumns = {"R",           "row",   "dof",
+                                               "omega_ratio", "blade", "amplitude"};
+const std::vector<std::string> kBladeColumns = {
+    "blade", "mu", "r_alpha", "x_alpha", "a", "omega_h", "omega_alpha", "zeta_h", "zeta_alpha"};
 
 void write_blades(const std::string& dir, const BladeRow& row) {
   CsvWriter csv(join_path(dir, "blades.csv"), kBladeColumns);
   for (int s = 0; s < row.size(); ++s) {
     const BladeProperties& b = row.blades[static_cast<std::size_t>(s)];
-    csv.add(s).add(b.mu).add(b.r_alpha).add(b.x_alpha).add(b.a).add(b.omega_h).add(b.omega_alpha)
-        .add(b.zeta_h).add(b.zeta_alpha);
+    csv.add(s)
+        .add(b.mu)
+        .add(b.r_alpha)
+        .add(b.x_alpha)
+        .add(b.a)
+        .add(b.omega_h)
+        .add(b.omega_alpha)
+        .add(b.zeta_h)
+        .add(b.zeta_alpha);
     csv.end_row();
   }
   csv.close();
@@ -86,7 +100,8 @@ void write_row_json(JsonWriter& j, const RunSpec& run, const BladeRow& row) {
         j.value("level", m.spec.level);
         if (m.spec.kind == MistuningKind::RandomNormal)
           j.value("seed", static_cast<long>(m.spec.seed))
-              .value("generator", "splitmix64-seeded xoshiro256** + Box-Muller (structure/random_normal.hpp)");
+              .value("generator",
+                     "splitmix64-seeded xoshiro256** + Box-Muller (structure/random_normal.hpp)");
         if (m.spec.kind == MistuningKind::RogueBlade) j.value("blade", m.spec.blade);
       }
     }
@@ -115,12 +130,22 @@ void run_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
     for (std::size_t m = 0; m < res.modes.size(); ++m) {
       const Eigenmode& e = res.modes[m];
       const int mode = static_cast<int>(m);
-      eig.add(k).add(mode).add(e.gamma.real()).add(e.gamma.imag()).add(e.frequency.mu_bar)
-          .add(e.frequency.nu_bar).add(e.dominant_r);
+      eig.add(k)
+          .add(mode)
+          .add(e.gamma.real())
+          .add(e.gamma.imag())
+          .add(e.frequency.mu_bar)
+          .add(e.frequency.nu_bar)
+          .add(e.dominant_r);
       eig.end_row();
       for (Eigen::Index s = 0; s < e.blades.rows(); ++s) {
-        shapes.add(k).add(mode).add(static_cast<int>(s)).add(e.blades(s, 0).real())
-            .add(e.blades(s, 0).imag()).add(e.blades(s, 1).real()).add(e.blades(s, 1).imag());
+        shapes.add(k)
+            .add(mode)
+            .add(static_cast<int>(s))
+            .add(e.blades(s, 0).real())
+            .add(e.blades(s, 0).imag())
+            .add(e.blades(s, 1).real())
+            .add(e.blades(s, 1).imag());
         shapes.end_row();
       }
       for (Eigen::Index r = 0; r < e.wave_content.size(); ++r) {
@@ -138,7 +163,11 @@ void run_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
   }
   j.end_array();
   j.value("solver", used);
-  j.begin_array("tables").value("", "eigenvalues.csv").value("", "mode_shapes.csv").value("", "mode_ibpa.csv").end_array();
+  j.begin_array("tables")
+      .value("", "eigenvalues.csv")
+      .value("", "mode_shapes.csv")
+      .value("", "mode_ibpa.csv")
+      .end_array();
   j.end_object();
   eig.close();
   shapes.close();
@@ -155,8 +184,13 @@ void run_rootlocus(const RunSpec& run, const BladeRow& row, FlutterEngine& engin
   for (std::size_t i = 0; i < locus.k.size(); ++i)
     for (int b = 0; b < locus.branches; ++b) {
       const LocusPoint& p = locus.points[i][static_cast<std::size_t>(b)];
-      eig.add(locus.k[i]).add(b).add(p.gamma.real()).add(p.gamma.imag()).add(p.frequency.mu_bar)
-          .add(p.frequency.nu_bar).add(p.dominant_r);
+      eig.add(locus.k[i])
+          .add(b)
+          .add(p.gamma.real())
+          .add(p.gamma.imag())
+          .add(p.frequency.mu_bar)
+          .add(p.frequency.nu_bar)
+          .add(p.dominant_r);
       eig.end_row();
     }
   eig.close();
@@ -180,19 +214,36 @@ struct FlutterTables {
         crossings(join_path(dir, "flutter_crossings.csv"), kCrossingColumns),
         modes(join_path(dir, "flutter_modes.csv"), kFlutterModeColumns) {}
   void add(const std::string& parameter, double value, const FlutterOutcome& o) {
-    flutter.add(parameter).add(value).add(o.k_F).add(o.nu_F).add(o.V_F).add(o.omega_F)
-        .add(o.dominant_r).add(o.status);
+    flutter.add(parameter)
+        .add(value)
+        .add(o.k_F)
+        .add(o.nu_F)
+        .add(o.V_F)
+        .add(o.omega_F)
+        .add(o.dominant_r)
+        .add(o.status);
     flutter.end_row();
     for (const Crossing& c : o.crossings) {
-      crossings.add(parameter).add(value).add(c.branch).add(std::string(c.onset ? "onset" : "recovery"))
-          .add(c.k).add(c.nu_bar).add(c.speed).add(c.mu_bar).add(c.dominant_r)
+      crossings.add(parameter)
+          .add(value)
+          .add(c.branch)
+          .add(std::string(c.onset ? "onset" : "recovery"))
+          .add(c.k)
+          .add(c.nu_bar)
+          .add(c.speed)
+          .add(c.mu_bar)
+          .add(c.dominant_r)
           .add(c.converged ? 1 : 0);
       crossings.end_row();
     }
     if (o.has_mode)
       for (Eigen::Index s = 0; s < o.mode.blades.rows(); ++s) {
-        modes.add(parameter).add(value).add(static_cast<int>(s)).add(o.mode.blades(s, 0).real())
-            .add(o.mode.blades(s, 0).imag()).add(o.mode.blades(s, 1).real())
+        modes.add(parameter)
+            .add(value)
+            .add(static_cast<int>(s))
+            .add(o.mode.blades(s, 0).real())
+            .add(o.mode.blades(s, 0).imag())
+            .add(o.mode.blades(s, 1).real())
             .add(o.mode.blades(s, 1).imag());
         modes.end_row();
       }
@@ -209,7 +260,8 @@ void outcome_json(JsonWriter& j, const FlutterOutcome& o) {
   j.value("status", o.status).value("k_F", o.k_F).value("nu_F", o.nu_F).value("V_F", o.V_F);
   j.value("omega_F", o.omega_F).value("dominant_r", o.dominant_r);
   j.value("crossings", static_cast<long>(o.crossings.size())).value("eigen_solves", o.eigen_solves);
-  if (o.has_mode) j.value("inverse_participation_ratio", inverse_participation_ratio(o.mode.blades));
+  if (o.has_mode)
+    j.value("inverse_participation_ratio", inverse_participation_ratio(o.mode.blades));
   j.value("report", o.report);
 }
 
@@ -231,7 +283,11 @@ void run_flutter(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
   outcome_json(j, o);
   j.value("solver", FlutterEngine::eigen_solver_name(run.solver, row));
   j.value("search", FlutterEngine::backend_name());
-  j.begin_array("tables").value("", "flutter.csv").value("", "flutter_crossings.csv").value("", "flutter_modes.csv").end_array();
+  j.begin_array("tables")
+      .value("", "flutter.csv")
+      .value("", "flutter_crossings.csv")
+      .value("", "flutter_modes.csv")
+      .end_array();
   j.end_object();
 }
 
@@ -262,7 +318,11 @@ void run_sweep(const RunSpec& run, FlutterEngine& engine, const std::string& dir
   }
   j.end_array();
   j.value("search", FlutterEngine::backend_name());
-  j.begin_array("tables").value("", "flutter.csv").value("", "flutter_crossings.csv").value("", "flutter_modes.csv").end_array();
+  j.begin_array("tables")
+      .value("", "flutter.csv")
+      .value("", "flutter_crossings.csv")
+      .value("", "flutter_modes.csv")
+      .end_array();
   j.end_object();
   tables.close();
 }
@@ -272,7 +332,8 @@ void run_sweep(const RunSpec& run, FlutterEngine& engine, const std::string& dir
 /// The uniform grid plus, with `refine`, points at nu_j + |mu_j| t around every eigenvalue j
 /// whose resonance is in the range (t in 0, +-1/4, +-1/2, +-1, +-2, +-4: the undamped peaks are
 /// only ~|mu_j| wide, 1e-4 of omega0 for Rotor 12, so a uniform grid alone misses them).
-std::vector<double> response_grid(const ResponseAnalysis& a, const std::vector<ComplexFrequency>& modes) {
+std::vector<double> response_grid(const ResponseAnalysis& a,
+                                  const std::vector<ComplexFrequency>& modes) {
   std::vector<double> w;
   for (int i = 0; i < a.points; ++i)
     w.push_back(a.omega_min + (a.omega_max - a.omega_min) * i / (a.points - 1.0));
@@ -307,8 +368,14 @@ void write_response_rows(CsvWriter& csv, int R, double k, const std::vector<doub
   for (std::size_t i = 0; i < grid.size(); ++i) {
     const Eigen::MatrixXcd X = response(grid[i]);
     for (Eigen::Index s = 0; s < X.rows(); ++s) {
-      csv.add(R).add(k).add(grid[i]).add(static_cast<int>(s)).add(X(s, 0).real()).add(X(s, 0).imag())
-          .add(X(s, 1).real()).add(X(s, 1).imag());
+      csv.add(R)
+          .add(k)
+          .add(grid[i])
+          .add(static_cast<int>(s))
+          .add(X(s, 0).real())
+          .add(X(s, 0).imag())
+          .add(X(s, 1).real())
+          .add(X(s, 1).imag());
       csv.end_row();
     }
     max_h[i] = X.col(0).cwiseAbs().maxCoeff();
@@ -321,7 +388,8 @@ void write_response_rows(CsvWriter& csv, int R, double k, const std::vector<doub
 /// (solvers/response_peak.hpp) inside the grid cell on either side of it.
 ResponsePeak refine_peak(const ResponseFn& response, const std::vector<double>& grid,
                          const std::vector<double>& curve, ResponseDof dof) {
-  const auto best = static_cast<std::size_t>(std::max_element(curve.begin(), curve.end()) - curve.begin());
+  const auto best =
+      static_cast<std::size_t>(std::max_element(curve.begin(), curve.end()) - curve.begin());
   const double lo = grid[best == 0 ? 0 : best - 1];
   const double hi = grid[std::min(best + 1, grid.size() - 1)];
   ResponsePeak grid_peak;
@@ -348,8 +416,8 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
   // the Schur-form sweep (fast/schur_sweep.hpp: one O((N d)^3) decomposition per k, then a
   // triangular solve per frequency, backward stable), e-matrix / physical a dense LU per
   // frequency (solvers/forced_response.hpp).
-  const bool use_tuned = run.solver == SolverMethod::Tuned ||
-                         (run.solver == SolverMethod::Automatic && is_tuned(row));
+  const bool use_tuned =
+      run.solver == SolverMethod::Tuned || (run.solver == SolverMethod::Automatic && is_tuned(row));
   const bool use_schur = !use_tuned && run.solver == SolverMethod::Automatic;
   std::optional<AeroelasticSystem> system;
   std::optional<SchurSweep> schur;
@@ -360,13 +428,15 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
     schur.emplace(row, table);
     solver_name = "schur-sweep";
     const Eigen::VectorXcd gammas = schur->eigenvalues();
-    for (Eigen::Index i = 0; i < gammas.size(); ++i) resonances.push_back(frequency_from_gamma(gammas(i)));
+    for (Eigen::Index i = 0; i < gammas.size(); ++i)
+      resonances.push_back(frequency_from_gamma(gammas(i)));
   } else {
     EigenResult modes;
     if (use_tuned) {
       modes = eigen_tuned(row, table);
     } else {
-      const Formulation f = run.solver == SolverMethod::Physical ? Formulation::Physical : Formulation::EMatrix;
+      const Formulation f =
+          run.solver == SolverMethod::Physical ? Formulation::Physical : Formulation::EMatrix;
       system = assemble_system(row, table, f);
       solver_name = f == Formulation::Physical ? "dense-physical" : "dense-e-matrix";
       modes = solve_eigen(*system);
@@ -380,7 +450,9 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
   CsvWriter peaks(join_path(dir, "response_peaks.csv"), kPeakColumns);
   j.begin_object("response");
   j.value("k", a.k).value("omega_min", a.omega_min).value("omega_max", a.omega_max);
-  j.value("uniform_points", a.points).value("refine", a.refine).value("wake_amplitude", a.wake_amplitude);
+  j.value("uniform_points", a.points)
+      .value("refine", a.refine)
+      .value("wake_amplitude", a.wake_amplitude);
   j.value("solver", solver_name).value("tuned_solver", "tuned");
   j.begin_array("engine_orders");
   for (const int R : a.engine_orders) {
@@ -414,10 +486,17 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
                           const ResponseFn& fn, const std::vector<double>& g,
                           const std::vector<double>& curve) {
       const ResponsePeak p = refine_peak(fn, g, curve, dof);
-      peaks.add(R).add(std::string(which)).add(std::string(dof_name)).add(p.omega_ratio).add(p.blade)
+      peaks.add(R)
+          .add(std::string(which))
+          .add(std::string(dof_name))
+          .add(p.omega_ratio)
+          .add(p.blade)
           .add(p.amplitude);
       peaks.end_row();
-      j.begin_object().value("row", which).value("dof", dof_name).value("omega_ratio", p.omega_ratio);
+      j.begin_object()
+          .value("row", which)
+          .value("dof", dof_name)
+          .value("omega_ratio", p.omega_ratio);
       j.value("blade", p.blade).value("amplitude", p.amplitude).end_object();
       return p.amplitude;
     };
@@ -437,7 +516,11 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
     j.end_object();
   }
   j.end_array();
-  j.begin_array("tables").value("", "response.csv").value("", "response_tuned.csv").value("", "response_peaks.csv").end_array();
+  j.begin_array("tables")
+      .value("", "response.csv")
+      .value("", "response_tuned.csv")
+      .value("", "response_peaks.csv")
+      .end_array();
   j.end_object();
   csv.close();
   tuned_csv.close();
@@ -458,7 +541,8 @@ double estimate_units(const Case& c) {
     if (run.modes) units += static_cast<double>(run.modes->k.size());
     if (run.rootlocus) units += run.rootlocus->range.k_points;
     if (run.flutter) units += 1.5 * run.flutter->range.k_points;
-    if (run.sweep) units += 1.5 * run.sweep->range.k_points * static_cast<double>(run.sweep->values.size());
+    if (run.sweep)
+      units += 1.5 * run.sweep->range.k_points * static_cast<double>(run.sweep->values.size());
     if (run.response) units += response_units(run);
   }
   return units;
@@ -473,7 +557,9 @@ void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress
   write_blades(dir, row);
 
   j.begin_object();
-  j.value("name", run.name).value("label", run.label).value("dir", run.name.empty() ? "." : run.name);
+  j.value("name", run.name)
+      .value("label", run.label)
+      .value("dir", run.name.empty() ? "." : run.name);
   write_row_json(j, run, row);
   j.begin_object("solver");
   j.value("method", ToString(run.solver));
@@ -504,16 +590,28 @@ void describe_conventions(JsonWriter& j) {
   j.value("alpha", "torsion about the elastic axis [rad], positive nose up");
   j.value("a", "elastic axis, semichords aft of mid-chord");
   j.value("mu", "mass ratio m / (pi rho b^2) (Kaza & Kielb eq. 11)");
-  j.value("stagger_deg", "angle between chord and axial direction (Rotor 12's 34.4 deg to the cascade line is 55.6)");
-  j.value("beta_r", "interblade phase angle 2 pi r / N; blade s+1 leads blade s; time dependence e^{i omega t}");
+  j.value(
+      "stagger_deg",
+      "angle between chord and axial direction (Rotor 12's 34.4 deg to the cascade line is 55.6)");
+  j.value(
+      "beta_r",
+      "interblade phase angle 2 pi r / N; blade s+1 leads blade s; time dependence e^{i omega t}");
   j.value("gamma", "eigenvalue (omega0/omega)^2 of P (eq. 10-11)");
-  j.value("mu_bar_nu_bar", "i omega/omega0 = i/sqrt(gamma) = mu_bar + i nu_bar, principal root, nu_bar >= 0 (eq. 12); flutter when mu_bar > 0");
+  j.value("mu_bar_nu_bar",
+          "i omega/omega0 = i/sqrt(gamma) = mu_bar + i nu_bar, principal root, nu_bar >= 0 (eq. "
+          "12); flutter when mu_bar > 0");
   j.value("omega0", "reference frequency: mean of the blades' omega_alpha unless the case sets it");
   j.value("V_F", "flutter speed V/(b omega0) = nu_bar_F / k_F (eq. 13)");
-  j.value("mode_shapes", "blade amplitudes X_s (eq. 3) scaled so the largest |entry| over all blades and DOFs is 1 and the first such entry is real positive");
-  j.value("mode_ibpa", "|Y_r| = sqrt(|h_r/b|^2 + |alpha_r|^2) of the same mode, Y = E^{-1} X (eq. 3-4)");
-  j.value("response", "blade amplitudes (h/b, alpha) per unit w/V times wake_amplitude, wake in engine order R (eq. 14-15), k fixed while omega/omega0 sweeps (k-method)");
-  j.value("numbers", "shortest text that reads back to the same double; nan where a value does not exist");
+  j.value("mode_shapes",
+          "blade amplitudes X_s (eq. 3) scaled so the largest |entry| over all blades and DOFs is "
+          "1 and the first such entry is real positive");
+  j.value("mode_ibpa",
+          "|Y_r| = sqrt(|h_r/b|^2 + |alpha_r|^2) of the same mode, Y = E^{-1} X (eq. 3-4)");
+  j.value("response",
+          "blade amplitudes (h/b, alpha) per unit w/V times wake_amplitude, wake in engine order R "
+          "(eq. 14-15), k fixed while omega/omega0 sweeps (k-method)");
+  j.value("numbers",
+          "shortest text that reads back to the same double; nan where a value does not exist");
   j.end_object();
 }
 
@@ -529,39 +627,96 @@ void describe_tables(JsonWriter& j) {
     j.end_object();
   };
   table("blades.csv", "the blades of the row as run (tuned blade, then every mistuning)",
-        {{"blade", "s = 0 .. N-1"}, {"mu", "m/(pi rho b^2)"}, {"r_alpha", "b"}, {"x_alpha", "b, c.g. aft of axis"},
-         {"a", "b aft of mid-chord"}, {"omega_h", "case units"}, {"omega_alpha", "case units"},
-         {"zeta_h", "damping ratio"}, {"zeta_alpha", "damping ratio"}});
-  table("eigenvalues.csv", "every eigenvalue at every k ([modes]: mode = rank, least stable first; [rootlocus]: mode = tracked branch)",
-        {{"k", "omega b / V"}, {"mode", "index"}, {"gamma_re", "(omega0/omega)^2"}, {"gamma_im", "(omega0/omega)^2"},
-         {"mu_bar", "growth rate / omega0, flutter when > 0"}, {"nu_bar", "frequency / omega0"},
+        {{"blade", "s = 0 .. N-1"},
+         {"mu", "m/(pi rho b^2)"},
+         {"r_alpha", "b"},
+         {"x_alpha", "b, c.g. aft of axis"},
+         {"a", "b aft of mid-chord"},
+         {"omega_h", "case units"},
+         {"omega_alpha", "case units"},
+         {"zeta_h", "damping ratio"},
+         {"zeta_alpha", "damping ratio"}});
+  table("eigenvalues.csv",
+        "every eigenvalue at every k ([modes]: mode = rank, least stable first; [rootlocus]: mode "
+        "= tracked branch)",
+        {{"k", "omega b / V"},
+         {"mode", "index"},
+         {"gamma_re", "(omega0/omega)^2"},
+         {"gamma_im", "(omega0/omega)^2"},
+         {"mu_bar", "growth rate / omega0, flutter when > 0"},
+         {"nu_bar", "frequency / omega0"},
          {"dominant_r", "argmax_r |Y_r|, beta = 360 r / N deg"}});
   table("mode_shapes.csv", "per-blade complex amplitudes of every mode ([modes])",
-        {{"k", "omega b / V"}, {"mode", "as eigenvalues.csv"}, {"blade", "s"}, {"h_re", "h/b"}, {"h_im", "h/b"},
-         {"alpha_re", "rad"}, {"alpha_im", "rad"}});
+        {{"k", "omega b / V"},
+         {"mode", "as eigenvalues.csv"},
+         {"blade", "s"},
+         {"h_re", "h/b"},
+         {"h_im", "h/b"},
+         {"alpha_re", "rad"},
+         {"alpha_im", "rad"}});
   table("mode_ibpa.csv", "interblade-phase-angle content of every mode ([modes])",
-        {{"k", "omega b / V"}, {"mode", "as eigenvalues.csv"}, {"r", "wave, beta_r = 360 r / N deg"}, {"magnitude", "|Y_r|"}});
-  table("flutter.csv", "one row per flutter search ([flutter]: parameter none, value nan; [sweep]: one per value)",
-        {{"parameter", "swept parameter or none"}, {"value", "its value"}, {"k_F", "omega b / V at flutter"},
-         {"nu_F", "omega_F / omega0"}, {"V_F", "V/(b omega0) = nu_F / k_F"}, {"omega_F", "omega_F / omega0"},
+        {{"k", "omega b / V"},
+         {"mode", "as eigenvalues.csv"},
+         {"r", "wave, beta_r = 360 r / N deg"},
+         {"magnitude", "|Y_r|"}});
+  table("flutter.csv",
+        "one row per flutter search ([flutter]: parameter none, value nan; [sweep]: one per value)",
+        {{"parameter", "swept parameter or none"},
+         {"value", "its value"},
+         {"k_F", "omega b / V at flutter"},
+         {"nu_F", "omega_F / omega0"},
+         {"V_F", "V/(b omega0) = nu_F / k_F"},
+         {"omega_F", "omega_F / omega0"},
          {"dominant_r", "of the flutter mode, -1 if none"},
-         {"status", "flutter | stable-in-range | unstable-at-k-max | unstable-over-range | not-converged"}});
-  table("flutter_crossings.csv", "every crossing of mu_bar = 0 found (only the critical one is refined)",
-        {{"parameter", "as flutter.csv"}, {"value", "as flutter.csv"}, {"branch", "tracked branch"},
-         {"direction", "onset (unstable as k decreases) | recovery"}, {"k", "omega b / V"}, {"nu_bar", "omega/omega0"},
-         {"V", "nu_bar / k"}, {"mu_bar", "residual"}, {"dominant_r", "r"}, {"converged", "1 if refined to |mu_bar| <= 1e-10"}});
+         {"status",
+          "flutter | stable-in-range | unstable-at-k-max | unstable-over-range | not-converged"}});
+  table("flutter_crossings.csv",
+        "every crossing of mu_bar = 0 found (only the critical one is refined)",
+        {{"parameter", "as flutter.csv"},
+         {"value", "as flutter.csv"},
+         {"branch", "tracked branch"},
+         {"direction", "onset (unstable as k decreases) | recovery"},
+         {"k", "omega b / V"},
+         {"nu_bar", "omega/omega0"},
+         {"V", "nu_bar / k"},
+         {"mu_bar", "residual"},
+         {"dominant_r", "r"},
+         {"converged", "1 if refined to |mu_bar| <= 1e-10"}});
   table("flutter_modes.csv", "per-blade amplitudes of the critical flutter mode",
-        {{"parameter", "as flutter.csv"}, {"value", "as flutter.csv"}, {"blade", "s"}, {"h_re", "h/b"},
-         {"h_im", "h/b"}, {"alpha_re", "rad"}, {"alpha_im", "rad"}});
+        {{"parameter", "as flutter.csv"},
+         {"value", "as flutter.csv"},
+         {"blade", "s"},
+         {"h_re", "h/b"},
+         {"h_im", "h/b"},
+         {"alpha_re", "rad"},
+         {"alpha_im", "rad"}});
   table("response.csv", "forced response of the case's row, every blade at every frequency",
-        {{"R", "engine order"}, {"k", "omega b / V"}, {"omega_ratio", "omega/omega0"}, {"blade", "s"},
-         {"h_re", "h/b per unit w/V"}, {"h_im", "h/b per unit w/V"}, {"alpha_re", "rad per unit w/V"}, {"alpha_im", "rad per unit w/V"}});
-  table("response_tuned.csv", "the same for the tuned row (no mistuning), on its own frequency grid",
-        {{"R", "engine order"}, {"k", "omega b / V"}, {"omega_ratio", "omega/omega0"}, {"blade", "s"},
-         {"h_re", "h/b per unit w/V"}, {"h_im", "h/b per unit w/V"}, {"alpha_re", "rad per unit w/V"}, {"alpha_im", "rad per unit w/V"}});
-  table("response_peaks.csv", "largest blade amplitude over the frequency range, refined by golden section",
-        {{"R", "engine order"}, {"row", "mistuned | tuned"}, {"dof", "torsion | bending"},
-         {"omega_ratio", "omega/omega0 of the peak"}, {"blade", "the blade that attains it"}, {"amplitude", "|alpha| or |h/b| per unit w/V"}});
+        {{"R", "engine order"},
+         {"k", "omega b / V"},
+         {"omega_ratio", "omega/omega0"},
+         {"blade", "s"},
+         {"h_re", "h/b per unit w/V"},
+         {"h_im", "h/b per unit w/V"},
+         {"alpha_re", "rad per unit w/V"},
+         {"alpha_im", "rad per unit w/V"}});
+  table("response_tuned.csv",
+        "the same for the tuned row (no mistuning), on its own frequency grid",
+        {{"R", "engine order"},
+         {"k", "omega b / V"},
+         {"omega_ratio", "omega/omega0"},
+         {"blade", "s"},
+         {"h_re", "h/b per unit w/V"},
+         {"h_im", "h/b per unit w/V"},
+         {"alpha_re", "rad per unit w/V"},
+         {"alpha_im", "rad per unit w/V"}});
+  table("response_peaks.csv",
+        "largest blade amplitude over the frequency range, refined by golden section",
+        {{"R", "engine order"},
+         {"row", "mistuned | tuned"},
+         {"dof", "torsion | bending"},
+         {"omega_ratio", "omega/omega0 of the peak"},
+         {"blade", "the blade that attains it"},
+         {"amplitude", "|alpha| or |h/b| per unit w/V"}});
   j.end_object();
 }
 

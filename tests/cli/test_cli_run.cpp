@@ -74,14 +74,18 @@ void expect_modes_match(const std::string& dir, const EigenResult& want, double 
   ASSERT_EQ(shapes.rows.size(), want.modes.size() * n);
   for (std::size_t s = 0; s < n; ++s) {
     EXPECT_EQ(shapes.number(s, "blade"), static_cast<double>(s));
-    expect_close(shapes.number(s, "alpha_re"), e.blades(static_cast<Eigen::Index>(s), 1).real(), 1e-10, "alpha_re");
-    expect_close(shapes.number(s, "alpha_im"), e.blades(static_cast<Eigen::Index>(s), 1).imag(), 1e-10, "alpha_im");
-    expect_close(shapes.number(s, "h_re"), e.blades(static_cast<Eigen::Index>(s), 0).real(), 1e-10, "h_re");
+    expect_close(shapes.number(s, "alpha_re"), e.blades(static_cast<Eigen::Index>(s), 1).real(),
+                 1e-10, "alpha_re");
+    expect_close(shapes.number(s, "alpha_im"), e.blades(static_cast<Eigen::Index>(s), 1).imag(),
+                 1e-10, "alpha_im");
+    expect_close(shapes.number(s, "h_re"), e.blades(static_cast<Eigen::Index>(s), 0).real(), 1e-10,
+                 "h_re");
   }
   const Table ibpa = read_table(dir + "/mode_ibpa.csv");
   EXPECT_EQ(join_header(ibpa.header), "k,mode,r,magnitude");
   for (std::size_t r = 0; r < n; ++r)
-    expect_close(ibpa.number(r, "magnitude"), e.wave_content(static_cast<Eigen::Index>(r)), 1e-10, "|Y_r|");
+    expect_close(ibpa.number(r, "magnitude"), e.wave_content(static_cast<Eigen::Index>(r)), 1e-10,
+                 "|Y_r|");
 }
 
 // ---- the examples ----------------------------------------------------------------------------
@@ -105,7 +109,8 @@ TEST(CliRun, Fig04EigenvaluesMatchLibrary) {
     MistuningSpec spec;
     spec.kind = MistuningKind::Alternating;
     spec.level = 0.01;
-    expect_modes_match(out + "/alt-1.0pct", eigen_e_matrix(apply_mistuning(tuned, spec), table), 0.642);
+    expect_modes_match(out + "/alt-1.0pct", eigen_e_matrix(apply_mistuning(tuned, spec), table),
+                       0.642);
     const Table blades = read_table(out + "/alt-1.0pct/blades.csv");
     EXPECT_EQ(blades.number(0, "omega_alpha"), 1.005);
     EXPECT_EQ(blades.number(1, "omega_alpha"), 0.995);
@@ -123,8 +128,8 @@ TEST(CliRun, Fig09RandomMistuningMatchesLibrary) {
   const Result r = run_cli({"run", kExamples + "fig09.toml", "-o", out, "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
-  const BladeRow row = apply_deviations(tuned, BladeField::OmegaAlpha,
-                                        random_normal_deviations(56, 0.005, 1));
+  const BladeRow row =
+      apply_deviations(tuned, BladeField::OmegaAlpha, random_normal_deviations(56, 0.005, 1));
   const Table blades = read_table(out + "/blades.csv");
   ASSERT_EQ(blades.rows.size(), 56u);
   for (std::size_t s = 0; s < 56; ++s)
@@ -133,8 +138,8 @@ TEST(CliRun, Fig09RandomMistuningMatchesLibrary) {
 }
 
 TEST(CliRun, EveryExampleValidates) {
-  for (const char* name : {"fig04", "fig05", "fig06", "fig08", "fig09", "fig10", "fig11", "fig12",
-                           "fig13", "fig14"}) {
+  for (const char* name :
+       {"fig04", "fig05", "fig06", "fig08", "fig09", "fig10", "fig11", "fig12", "fig13", "fig14"}) {
     const Result r = run_cli({"validate", kExamples + name + ".toml"});
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
     EXPECT_NE(r.out.find("valid"), std::string::npos) << r.out;
@@ -280,7 +285,8 @@ k_points = 12
   const EigenResult res = eigen_e_matrix(row, table_at(0.8, 40.0, k_F, 5, -0.2));
   double best = 1e300;
   for (const Eigenmode& m : res.modes)
-    if (std::abs(m.frequency.nu_bar - nu_F) < 1e-6) best = std::min(best, std::abs(m.frequency.mu_bar));
+    if (std::abs(m.frequency.nu_bar - nu_F) < 1e-6)
+      best = std::min(best, std::abs(m.frequency.mu_bar));
   EXPECT_LE(best, 1e-9) << "no neutral eigenvalue with nu_bar = " << nu_F << " at k = " << k_F;
 
   // The root locus: every tracked branch at every k, the k grid ascending, both ends exact.
@@ -404,7 +410,9 @@ struct BadCase {
   std::string csv = "";               // written as blades.csv next to the case when non-empty
 };
 
-void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+void PrintTo(const BadCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 class CliBadCase : public ::testing::TestWithParam<BadCase> {};
 
@@ -435,41 +443,103 @@ const std::string kC = "case.toml:";
 
 const BadCase kBadCases[] = {
     {"TomlSyntax", edited(8, "mu = "), {kC + "8: toml:"}},
-    {"UnknownKeyTypo", edited(8, "muu = 100.0"), {kC + "8: blade.muu: unknown key 'muu' (did you mean 'mu'?)", kC + "7: blade.mu: missing"}},
+    {"UnknownKeyTypo",
+     edited(8, "muu = 100.0"),
+     {kC + "8: blade.muu: unknown key 'muu' (did you mean 'mu'?)", kC + "7: blade.mu: missing"}},
     {"UnknownTopLevelKey", edited(1, "titel = \"x\""), {kC + "1: titel: unknown key"}},
     {"MissingRequired", edited(9, ""), {kC + "7: blade.r_alpha: missing (required)"}},
     {"MissingTable", edited(2, "[rowx]"), {"rowx: unknown key", "row: missing table [row]"}},
-    {"StringForInteger", edited(3, "blades = \"4\""), {kC + "3: row.blades: must be an integer, got a string"}},
-    {"FloatForInteger", edited(3, "blades = 4.5"), {kC + "3: row.blades: must be an integer, got a float (4.5)"}},
+    {"StringForInteger",
+     edited(3, "blades = \"4\""),
+     {kC + "3: row.blades: must be an integer, got a string"}},
+    {"FloatForInteger",
+     edited(3, "blades = 4.5"),
+     {kC + "3: row.blades: must be an integer, got a float (4.5)"}},
     {"TooFewBlades", edited(3, "blades = 1"), {kC + "3: row.blades: must be an integer in [2,"}},
     {"NanValue", edited(8, "mu = nan"), {kC + "8: blade.mu: must be a finite number"}},
     {"InfValue", edited(4, "gap_chord = inf"), {kC + "4: row.gap_chord: must be a finite number"}},
     {"NegativeMassRatio", edited(8, "mu = -1.0"), {kC + "8: blade.mu: must be > 0, got -1"}},
-    {"StaggerOutOfRange", edited(5, "stagger_deg = 95"), {kC + "5: row.stagger_deg: must satisfy |stagger_deg| < 90"}},
-    {"UnknownDof", edited(6, "dof = \"torsional\""), {kC + "6: row.dof: 'torsional' is not one of: coupled, torsion-only, bending-only"}},
-    {"NegativeDamping", edited(11, "omega_alpha = 1.0\nzeta_alpha = -0.01"), {kC + "12: blade.zeta_alpha: must be >= 0"}},
-    {"MassMatrixNotPositive", edited(9, "r_alpha = 0.5\nx_alpha = 0.6"), {kC + "10: blade.x_alpha: the section mass matrix must be positive definite"}},
-    {"UnknownMistuningKind", std::string(kBase) + "[mistuning]\nkind = \"alternate\"\nlevel = 0.01\n", {kC + "15: mistuning.kind: 'alternate' is not one of"}},
-    {"RandomWithoutSeed", std::string(kBase) + "[mistuning]\nkind = \"random-normal\"\nlevel = 0.01\n", {kC + "14: mistuning.seed: missing (required)"}},
-    {"KeyNotForKind", std::string(kBase) + "[mistuning]\nkind = \"alternating\"\nlevel = 0.01\nseed = 3\n", {kC + "17: mistuning.seed: does not apply to kind 'alternating'"}},
-    {"RogueBladeOutOfRange", std::string(kBase) + "[mistuning]\nkind = \"rogue-blade\"\nlevel = 0.01\nblade = 4\n", {kC + "17: mistuning.blade: must be an integer in [0, 3], got 4"}},
-    {"ExplicitWrongCount", std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nproperty = \"omega_alpha\"\nvalues = [1.0, 1.01, 0.99]\n", {kC + "17: mistuning.values: must list one value per blade: 4 values, got 3"}},
-    {"MistuningMakesFrequencyNegative", std::string(kBase) + "[mistuning]\nkind = \"alternating\"\nlevel = 2.5\n", {kC + "14: mistuning: the row is not admissible"}},
-    {"CsvFileMissing", std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"nowhere.csv\"\n", {kC + "16: mistuning.file: cannot read"}},
-    {"CsvBadNumber", std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"blades.csv\"\n", {"blades.csv:3: column omega_alpha: '1.o1' is not a number"}, "blade,omega_alpha\n0,1.0\n1,1.o1\n2,1\n3,1\n"},
-    {"CsvUnknownColumn", std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"blades.csv\"\n", {"blades.csv:1: column 'omega_alfa' is not a blade property"}, "blade,omega_alfa\n0,1\n1,1\n2,1\n3,1\n"},
+    {"StaggerOutOfRange",
+     edited(5, "stagger_deg = 95"),
+     {kC + "5: row.stagger_deg: must satisfy |stagger_deg| < 90"}},
+    {"UnknownDof",
+     edited(6, "dof = \"torsional\""),
+     {kC + "6: row.dof: 'torsional' is not one of: coupled, torsion-only, bending-only"}},
+    {"NegativeDamping",
+     edited(11, "omega_alpha = 1.0\nzeta_alpha = -0.01"),
+     {kC + "12: blade.zeta_alpha: must be >= 0"}},
+    {"MassMatrixNotPositive",
+     edited(9, "r_alpha = 0.5\nx_alpha = 0.6"),
+     {kC + "10: blade.x_alpha: the section mass matrix must be positive definite"}},
+    {"UnknownMistuningKind",
+     std::string(kBase) + "[mistuning]\nkind = \"alternate\"\nlevel = 0.01\n",
+     {kC + "15: mistuning.kind: 'alternate' is not one of"}},
+    {"RandomWithoutSeed",
+     std::string(kBase) + "[mistuning]\nkind = \"random-normal\"\nlevel = 0.01\n",
+     {kC + "14: mistuning.seed: missing (required)"}},
+    {"KeyNotForKind",
+     std::string(kBase) + "[mistuning]\nkind = \"alternating\"\nlevel = 0.01\nseed = 3\n",
+     {kC + "17: mistuning.seed: does not apply to kind 'alternating'"}},
+    {"RogueBladeOutOfRange",
+     std::string(kBase) + "[mistuning]\nkind = \"rogue-blade\"\nlevel = 0.01\nblade = 4\n",
+     {kC + "17: mistuning.blade: must be an integer in [0, 3], got 4"}},
+    {"ExplicitWrongCount",
+     std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nproperty = \"omega_alpha\"\nvalues = "
+                          "[1.0, 1.01, 0.99]\n",
+     {kC + "17: mistuning.values: must list one value per blade: 4 values, got 3"}},
+    {"MistuningMakesFrequencyNegative",
+     std::string(kBase) + "[mistuning]\nkind = \"alternating\"\nlevel = 2.5\n",
+     {kC + "14: mistuning: the row is not admissible"}},
+    {"CsvFileMissing",
+     std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"nowhere.csv\"\n",
+     {kC + "16: mistuning.file: cannot read"}},
+    {"CsvBadNumber",
+     std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"blades.csv\"\n",
+     {"blades.csv:3: column omega_alpha: '1.o1' is not a number"},
+     "blade,omega_alpha\n0,1.0\n1,1.o1\n2,1\n3,1\n"},
+    {"CsvUnknownColumn",
+     std::string(kBase) + "[mistuning]\nkind = \"explicit\"\nfile = \"blades.csv\"\n",
+     {"blades.csv:1: column 'omega_alfa' is not a blade property"},
+     "blade,omega_alfa\n0,1\n1,1\n2,1\n3,1\n"},
     {"NonPositiveK", edited(13, "k = [0.5, 0.0]"), {kC + "13: modes.k[1]: must be > 0, got 0"}},
-    {"KRangeReversed", edited(12, "[rootlocus]\nk_min = 1.0\nk_max = 0.5", ""), {kC + "14: rootlocus.k_max: must be > k_min"}},
-    {"EngineOrderTooLarge", std::string(kBase) + "[response]\nk = 0.5\nengine_orders = [1, 4]\nomega_min = 0.9\nomega_max = 1.1\n", {kC + "16: response.engine_orders[1]: must be an integer in [0, 3], got 4"}},
-    {"OmegaRangeReversed", std::string(kBase) + "[response]\nk = 0.5\nengine_orders = 1\nomega_min = 1.1\nomega_max = 0.9\n", {kC + "18: response.omega_max: must be > omega_min"}},
-    {"NoAnalysis", edited(12, "", "").substr(0, edited(12, "").find("k = 0.5")), {kC + "1: case: no analysis"}},
-    {"ModesAndRootLocus", std::string(kBase) + "[rootlocus]\nk_min = 0.1\nk_max = 1.0\n", {kC + "14: rootlocus: [modes] and [rootlocus] both write eigenvalues.csv"}},
-    {"UnknownSweepParameter", std::string(kBase) + "[sweep]\nparameter = \"stiffness\"\nvalues = [1]\nk_min = 0.1\nk_max = 1.0\n", {kC + "15: sweep.parameter: 'stiffness' is not one of"}},
-    {"SweepLevelWithoutMistuning", std::string(kBase) + "[sweep]\nparameter = \"mistuning-level\"\nvalues = [0.01]\nk_min = 0.1\nk_max = 1.0\n", {kC + "15: sweep.parameter: 'mistuning-level' needs exactly one"}},
-    {"TunedSolverForMistunedRow", std::string(kBase) + "[solver]\nmethod = \"tuned\"\n[mistuning]\nkind = \"alternating\"\nlevel = 0.01\n", {"solver.method: 'tuned' needs a tuned row"}},
-    {"DuplicateVariantName", std::string(kBase) + "[[variants]]\nname = \"a\"\n[[variants]]\nname = \"a\"\n", {kC + "17: variants[1].name: 'a' is used by two variants"}},
-    {"VariantBadValue", std::string(kBase) + "[[variants]]\nname = \"heavy\"\nblade = { mu = -5.0 }\n", {kC + "16: blade.mu: must be > 0, got -5 [variant 'heavy']"}},
-    {"VariantNameNotAFolder", std::string(kBase) + "[[variants]]\nname = \"../up\"\n", {kC + "15: variants[0].name: '../up' is not a folder name"}},
+    {"KRangeReversed",
+     edited(12, "[rootlocus]\nk_min = 1.0\nk_max = 0.5", ""),
+     {kC + "14: rootlocus.k_max: must be > k_min"}},
+    {"EngineOrderTooLarge",
+     std::string(kBase) +
+         "[response]\nk = 0.5\nengine_orders = [1, 4]\nomega_min = 0.9\nomega_max = 1.1\n",
+     {kC + "16: response.engine_orders[1]: must be an integer in [0, 3], got 4"}},
+    {"OmegaRangeReversed",
+     std::string(kBase) +
+         "[response]\nk = 0.5\nengine_orders = 1\nomega_min = 1.1\nomega_max = 0.9\n",
+     {kC + "18: response.omega_max: must be > omega_min"}},
+    {"NoAnalysis",
+     edited(12, "", "").substr(0, edited(12, "").find("k = 0.5")),
+     {kC + "1: case: no analysis"}},
+    {"ModesAndRootLocus",
+     std::string(kBase) + "[rootlocus]\nk_min = 0.1\nk_max = 1.0\n",
+     {kC + "14: rootlocus: [modes] and [rootlocus] both write eigenvalues.csv"}},
+    {"UnknownSweepParameter",
+     std::string(kBase) +
+         "[sweep]\nparameter = \"stiffness\"\nvalues = [1]\nk_min = 0.1\nk_max = 1.0\n",
+     {kC + "15: sweep.parameter: 'stiffness' is not one of"}},
+    {"SweepLevelWithoutMistuning",
+     std::string(kBase) +
+         "[sweep]\nparameter = \"mistuning-level\"\nvalues = [0.01]\nk_min = 0.1\nk_max = 1.0\n",
+     {kC + "15: sweep.parameter: 'mistuning-level' needs exactly one"}},
+    {"TunedSolverForMistunedRow",
+     std::string(kBase) +
+         "[solver]\nmethod = \"tuned\"\n[mistuning]\nkind = \"alternating\"\nlevel = 0.01\n",
+     {"solver.method: 'tuned' needs a tuned row"}},
+    {"DuplicateVariantName",
+     std::string(kBase) + "[[variants]]\nname = \"a\"\n[[variants]]\nname = \"a\"\n",
+     {kC + "17: variants[1].name: 'a' is used by two variants"}},
+    {"VariantBadValue",
+     std::string(kBase) + "[[variants]]\nname = \"heavy\"\nblade = { mu = -5.0 }\n",
+     {kC + "16: blade.mu: must be > 0, got -5 [variant 'heavy']"}},
+    {"VariantNameNotAFolder",
+     std::string(kBase) + "[[variants]]\nname = \"../up\"\n",
+     {kC + "15: variants[0].name: '../up' is not a folder name"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cli, CliBadCase, ::testing::ValuesIn(kBadCases),
@@ -490,12 +560,13 @@ TEST(CliRun, BadCommandLines) {
     std::vector<std::string> args;
     const char* mentioned;
   };
-  for (const Line& l : std::vector<Line>{{{"run"}, "missing CASE.toml"},
-                                         {{"run", "a.toml", "b.toml"}, "unexpected argument 'b.toml'"},
-                                         {{"run", "a.toml", "--fast"}, "unknown option '--fast'"},
-                                         {{"run", "a.toml", "-o"}, "needs a value DIR"},
-                                         {{"validate"}, "missing CASE.toml"},
-                                         {{"plot", "/nonexistent-dir"}, "not a result directory"}}) {
+  for (const Line& l :
+       std::vector<Line>{{{"run"}, "missing CASE.toml"},
+                         {{"run", "a.toml", "b.toml"}, "unexpected argument 'b.toml'"},
+                         {{"run", "a.toml", "--fast"}, "unknown option '--fast'"},
+                         {{"run", "a.toml", "-o"}, "needs a value DIR"},
+                         {{"validate"}, "missing CASE.toml"},
+                         {{"plot", "/nonexistent-dir"}, "not a result directory"}}) {
     const Result r = run_cli(l.args);
     EXPECT_EQ(r.status, 2) << l.args.front();
     EXPECT_NE(r.err.find(l.mentioned), std::string::npos) << r.err;
