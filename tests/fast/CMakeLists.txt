@@ -5,4 +5,5 @@ bladerow_add_test(test_fast
   test_krylov.cpp
   test_least_stable.cpp
   test_schur_sweep.cpp
-  test_solver_choice.cpp)
+  test_solver_choice.cpp
+  test_operators_concept.cpp)

@@ -39,26 +39,28 @@ std::vector<ForcedResponse> SchurSweep::sweep(const WakeExcitation& excitation,
   model_.apply_stiffness_inverse(model_.wake_force(excitation), gf);
   const Eigen::VectorXcd c = -(u_.adjoint() * gf);
   const Eigen::Index nf = static_cast<Eigen::Index>(omega_ratios.size());
-  Eigen::MatrixXcd y(n, nf);
-  const double tiny = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * h_norm_;
+  Eigen::VectorXcd gammas(nf);
   for (Eigen::Index f = 0; f < nf; ++f) {
-    const cd gamma = gamma_from_omega_ratio(omega_ratios[static_cast<std::size_t>(f)]);
-    // Back substitution (T - gamma I) y = c, column-oriented (T is column-major).
-    Eigen::VectorXcd yf = c;
-    for (Eigen::Index j = n - 1; j >= 0; --j) {
-      const cd pivot = t_(j, j) - gamma;
-      if (!(std::abs(pivot) > tiny)) {
+    gammas(f) = gamma_from_omega_ratio(omega_ratios[static_cast<std::size_t>(f)]);
+  }
+  // Back substitution (T - gamma_f I) y_f = c for every frequency at once, column by column
+  // of T: y_jf /= (T_jj - gamma_f), then the rank-one update Y(0:j, :) -= T(0:j, j) Y(j, :).
+  Eigen::MatrixXcd y = c.replicate(1, nf);
+  const double tiny = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * h_norm_;
+  for (Eigen::Index j = n - 1; j >= 0; --j) {
+    for (Eigen::Index f = 0; f < nf; ++f) {
+      const cd pivot = t_(j, j) - gammas(f);
+      if (!(std::norm(pivot) > tiny * tiny)) {
         std::ostringstream os;
         os.precision(17);
         os << "singular system: H - gamma I is singular to working precision at gamma = "
-           << gamma.real() << " (omega/omega0 = " << omega_ratios[static_cast<std::size_t>(f)]
+           << gammas(f).real() << " (omega/omega0 = " << omega_ratios[static_cast<std::size_t>(f)]
            << "): an undamped resonance";
         throw SingularSystemError(os.str());
       }
-      yf(j) /= pivot;
-      if (j > 0) yf.head(j).noalias() -= yf(j) * t_.col(j).head(j);
+      y(j, f) /= pivot;
     }
-    y.col(f) = yf;
+    if (j > 0) y.topRows(j).noalias() -= t_.col(j).head(j) * y.row(j);
   }
   const Eigen::MatrixXcd x = u_ * y;  // one product for every frequency
   const detail::WaveTransform waves(blades_, dof_);

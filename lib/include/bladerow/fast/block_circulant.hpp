@@ -82,7 +82,6 @@ class BlockCirculant {
 
   /// Internal: the flat symbol, block r row-major at [r d^2, (r+1) d^2).
   const std::vector<std::complex<double>>& flat_symbol() const { return sym_; }
-  const std::shared_ptr<const detail::FftEngine>& fft() const { return fft_; }
 
  private:
   friend class BlockCirculantShiftSolver;
