@@ -200,6 +200,18 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   // First shifts: the given one, or one per group of the `search` least stable tuned
   // eigenvalues (greedy, groups 0.2 |lambda| apart; e.g. the bending and the torsion branch of
   // a coupled row).
+  s.inclusion_radius = bauer_fike_radius(model, tuned);
+  const bool provable = std::isfinite(s.inclusion_radius);
+  // Where unprovable (mistuned axes), the uncovered-disc search uses ||H - H_0|| estimated
+  // without kappa(V) (a heuristic radius).
+  const double spread = perturbation_estimate(model, tuned);
+  const double radius_for_search = provable ? s.inclusion_radius : spread;
+  // A shift is never put exactly on a tuned eigenvalue: a mistuned eigenvalue may sit within
+  // rounding of it and make Z(sigma) numerically singular. It is moved towards less stable
+  // (larger Im gamma) by a quarter of the perturbation estimate ||H - H_0||.
+  const auto shift_at = [&](cd lambda) {
+    return lambda + cd(0.0, 0.25 * std::max(spread, 1e-6 * std::abs(lambda)));
+  };
   std::vector<cd> shifts;
   if (options.shift) {
     shifts.push_back(*options.shift);
@@ -208,17 +220,13 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
       const cd l = tuned_modes[k].gamma;
       bool near = false;
       for (cd sh : shifts) near = near || std::abs(l - sh) <= 0.2 * std::abs(l);
-      if (!near && static_cast<int>(shifts.size()) < options.max_shifts) shifts.push_back(l);
+      if (!near && static_cast<int>(shifts.size()) < options.max_shifts) {
+        shifts.push_back(shift_at(l));
+      }
     }
   }
-  if (shifts.empty()) shifts.push_back(tuned_modes.front().gamma);
+  if (shifts.empty()) shifts.push_back(shift_at(tuned_modes.front().gamma));
   s.shift = shifts.front();
-  s.inclusion_radius = bauer_fike_radius(model, tuned);
-  const bool provable = std::isfinite(s.inclusion_radius);
-  // Where unprovable (mistuned axes), the uncovered-disc search uses ||H - H_0|| estimated
-  // without kappa(V) (a heuristic radius).
-  const double radius_for_search =
-      provable ? s.inclusion_radius : perturbation_estimate(model, tuned);
 
   struct Pair {
     cd gamma;
@@ -247,8 +255,8 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
     s.certified = true;
   } else {
     s.method = LeastStableMethod::ShiftInvertArnoldi;
-    const int ncv = std::min(
-        n, options.subspace > 0 ? options.subspace : std::max(2 * search + 1, search + 20));
+    const int ncv =
+        std::min(n, options.subspace > 0 ? options.subspace : std::max(3 * search, search + 30));
     const MistunedEigenOperator op(solver);
     // Deterministic start with every component non-zero.
     Eigen::VectorXcd start(n);
@@ -263,6 +271,7 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
       const detail::ArpackResult res = detail::arpack_shift_invert(
           n, search, ncv, sigma, apply, start, options.tolerance, options.max_restarts);
       s.operator_solves += shift_solver.operator_solves();
+      s.max_inner_residual = std::max(s.max_inner_residual, shift_solver.worst_residual());
       s.gmres_iterations += shift_solver.gmres_iterations();
       s.arnoldi_restarts += res.restarts;
       double radius = 0.0;
@@ -311,8 +320,8 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
           static_cast<int>(shifts.size()) >= options.max_shifts) {
         break;
       }
-      shifts.push_back(new_center);
-      run_shift(new_center);
+      shifts.push_back(shift_at(new_center));
+      run_shift(shifts.back());
     }
   }
   s.found = static_cast<int>(pairs.size());

@@ -27,9 +27,10 @@ Eigen::MatrixXcd MistunedShiftSolver::solve(const Eigen::Ref<const Eigen::Matrix
     stats_->iterations += s.gmres.iterations;
     stats_->worst_residual = std::max(stats_->worst_residual, s.gmres.relative_residual);
     // Near an eigenvalue Z(sigma) is ill-conditioned and the relative residual's rounding
-    // floor is about eps cond(Z); accept such a stagnated solve down to 1e-9 (the Arnoldi
-    // relation then holds to that accuracy; the eigenpairs are checked on the exact operator).
-    if (!s.gmres.converged() && !(s.gmres.relative_residual <= 1e-9)) {
+    // floor is about eps cond(Z); a stagnated solve is accepted down to 1e-6 (the Arnoldi
+    // relation then holds to that accuracy, recorded in worst_residual; the eigenpairs are
+    // checked on the exact operator).
+    if (!s.gmres.converged() && !(s.gmres.relative_residual <= 1e-6)) {
       throw std::runtime_error("MistunedShiftSolver: " + s.BriefReport());
     }
     out.col(j) = x;

@@ -104,6 +104,9 @@ TruncatedImpedance::TruncatedImpedance(const RowImpedance& model, int neighbours
       p->ap.push_back(static_cast<int>(p->ai.size()));
     }
   }
+  // COLAMD ordering: on the circular band it gives the same fill as AMD but factors and
+  // refactors about 35 % faster (better locality), measured at N = 2^20 (bench/RESULTS.md).
+  p->common.ordering = 1;
   p->symbolic = klu_analyze(p->n, p->ap.data(), p->ai.data(), &p->common);
   if (p->symbolic == nullptr) {
     throw std::runtime_error("TruncatedImpedance: KLU symbolic analysis failed (status " +

@@ -9,10 +9,11 @@
 // property averaged; tuned_symbol.hpp), since mistuning moves eigenvalues by about the
 // mistuning level from the tuned ones: the `search` tuned eigenvalues of largest mu_bar are
 // grouped greedily (groups 0.2 |lambda| apart, e.g. the bending and torsion branches of a
-// coupled row) and each group's least stable member is a shift. ARPACK returns the `search`
-// eigenvalues nearest each shift; the union is sorted by mu_bar. While some tuned inclusion
-// disc (below) outside every searched disc could still hold an eigenvalue less stable than
-// the count-th found, a further shift is placed at its centre (at most max_shifts runs). The
+// coupled row) and each group's least stable member, moved towards less stable by a quarter of
+// the estimate ||H - H_0|| (never exactly on a tuned eigenvalue), is a shift. ARPACK returns the
+// `search` eigenvalues nearest each shift; the union is sorted by mu_bar. While some tuned
+// inclusion disc (below) outside every searched disc could still hold an eigenvalue less stable
+// than the count-th found, a further shift is placed at its centre (at most max_shifts runs). The
 // `count` largest mu_bar are returned.
 //
 // What is guaranteed. Every returned pair is an eigenpair of the exact operator to the
@@ -51,10 +52,10 @@ KrylovOptions eigen_krylov_defaults();
 struct LeastStableOptions {
   int count = 10;            ///< eigenvalues returned, >= 1
   int search = 0;            ///< eigenvalues computed near the shift; 0: max(2 count, count + 10)
-  int subspace = 0;          ///< Arnoldi basis size ncv; 0: max(2 search + 1, search + 20), <= N d
+  int subspace = 0;          ///< Arnoldi basis size ncv; 0: max(3 search, search + 30), <= N d
   double tolerance = 1e-12;  ///< ARPACK's relative Ritz tolerance, > 0
   int max_restarts = 300;    ///< ARPACK update iterations, >= 1
-  int max_shifts = 4;        ///< shift-invert runs at most (see "Shifts" above), >= 1
+  int max_shifts = 2;        ///< shift-invert runs at most (see "Shifts" above), >= 1
   std::optional<std::complex<double>> shift;  ///< unset: chosen from the tuned eigenvalues
   KrylovOptions krylov = eigen_krylov_defaults();
 
@@ -70,11 +71,12 @@ struct LeastStableSummary {
   int operator_solves = 0;     ///< GMRES solves (Arnoldi operator applications)
   int gmres_iterations = 0;    ///< in total
   int arnoldi_restarts = 0;
-  int shifts = 0;                 ///< shift-invert runs
-  double max_residual = 0.0;      ///< worst ||Z(gamma) x|| / (||Z||_est ||x||) of those returned
-  double search_radius = 0.0;     ///< max |gamma - sigma| over the found eigenvalues
-  double inclusion_radius = 0.0;  ///< Bauer-Fike rho (+inf when not available)
-  double mu_bar_bound = 0.0;      ///< bound on mu_bar outside the search disc (+inf: none)
+  int shifts = 0;                   ///< shift-invert runs
+  double max_residual = 0.0;        ///< worst ||Z(gamma) x|| / (||Z||_est ||x||) of those returned
+  double max_inner_residual = 0.0;  ///< worst relative residual of the shift-invert solves
+  double search_radius = 0.0;       ///< max |gamma - sigma| over the found eigenvalues
+  double inclusion_radius = 0.0;    ///< Bauer-Fike rho (+inf when not available)
+  double mu_bar_bound = 0.0;        ///< bound on mu_bar outside the search disc (+inf: none)
   bool certified = false;
 
   std::string BriefReport() const;

@@ -18,7 +18,7 @@ class MistunedShiftSolver {
  public:
   /// (H - sigma I)^{-1} b, column by column. A solve that stagnates above the GMRES
   /// tolerance (rounding floor eps cond(Z(sigma)) near an eigenvalue) is accepted down to a
-  /// relative residual of 1e-9; std::runtime_error beyond that.
+  /// relative residual of 1e-6 (reported by worst_residual()); std::runtime_error beyond.
   Eigen::MatrixXcd solve(const Eigen::Ref<const Eigen::MatrixXcd>& b) const;
   std::complex<double> shift() const { return factor_.gamma(); }
 

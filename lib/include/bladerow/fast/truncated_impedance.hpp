@@ -5,7 +5,7 @@
 //   dist(s, t) = min(|s - t|, N - |s - t|),  A_{s,t} = L_s c_{s-t} R_t (the exact blocks).
 // A sparse matrix with N (2q+1) d^2 non-zeros (all of A when 2q + 1 >= N), factorised by
 // SuiteSparse KLU (private dependency): the sparsity pattern and KLU's symbolic analysis
-// (BTF + AMD ordering) are done once per row ("analyse once"), the numeric LU once per gamma.
+// (BTF + COLAMD ordering) are done once per row ("analyse once"), the numeric LU once per gamma.
 // Used as the preconditioner of the Krylov solver and, alone, as an approximation whose error
 // is the truncated influence of blades farther than q (reported by the Krylov solver as the
 // exact residual ||Z x + F|| / ||F||).
