@@ -1,0 +1,121 @@
+// The 10 least stable eigenvalues (largest mu_bar) of a row with every blade randomly
+// mistuned (bench_fast_common.hpp): shift-invert Arnoldi (ARPACK) on the FFT/GMRES/KLU
+// operator (least_stable_eigen.hpp; default options but max_shifts, see below) against the
+// dense full eigen-solve of the physical formulation (solvers/eigen_solve.hpp). Setup included in
+// both. Also all eigenvalues of a row with m = 1 and 4 rogue blades by the secular equation
+// (secular_eigen.hpp) against the dense solve.
+#include <benchmark/benchmark.h>
+
+#include "bench_fast_common.hpp"
+#include "bladerow/fast/least_stable_eigen.hpp"
+#include "bladerow/fast/secular_eigen.hpp"
+#include "bladerow/solvers/eigen_solve.hpp"
+
+namespace bladerow::benchfast {
+namespace {
+
+void BM_LeastStableFast(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = random_row(n);
+  const AeroTable& t = table(n);
+  LeastStableOptions options;
+  options.max_shifts = static_cast<int>(state.range(1));
+  LeastStableSummary s;
+  EigenResult out;
+  for (auto _ : state) {
+    out = least_stable_eigen(row, t, options, &s);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+  state.counters["shifts"] = s.shifts;
+  state.counters["solves"] = s.operator_solves;
+  state.counters["gmres_iterations"] = s.gmres_iterations;
+  state.counters["max_residual"] = s.max_residual;
+  state.counters["certified"] = s.certified ? 1 : 0;
+  if (n <= 256) {  // the returned mu_bar list against the dense list's head
+    const EigenResult dense = eigen_physical(row, t);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < out.modes.size(); ++i) {
+      worst = std::max(worst,
+                       std::abs(out.modes[i].frequency.mu_bar - dense.modes[i].frequency.mu_bar));
+    }
+    state.counters["mu_bar_error_vs_dense"] = worst;
+  }
+}
+
+void BM_DenseEigen(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = random_row(n);
+  const AeroTable& t = table(n);
+  for (auto _ : state) {
+    EigenResult out = eigen_physical(row, t);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+}
+
+void BM_SecularAll(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int m = static_cast<int>(state.range(1));
+  const BladeRow row = rogue_row(n, m);
+  const AeroTable& t = table(n);
+  SecularEigenOptions o;
+  o.compute_modes = n <= 1024;
+  SecularEigenSummary s;
+  for (auto _ : state) {
+    EigenResult out = eigen_secular(row, t, o, &s);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+  state.counters["m"] = m;
+  state.counters["sweeps"] = s.iterations;
+  state.counters["trace_error"] = s.trace_error;
+  state.counters["complete"] = s.complete ? 1 : 0;
+}
+
+void BM_DenseEigenRogue(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = rogue_row(n, static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    EigenResult out = eigen_physical(row, table(n));
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+}
+
+// Second argument: max_shifts (2 = the default; 1 = one shift-invert run, at the tuned branch
+// holding the least stable tuned mode, for the largest rows).
+BENCHMARK(BM_LeastStableFast)
+    ->Args({56, 2})
+    ->Args({256, 2})
+    ->Args({56, 1})
+    ->Args({256, 1})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeastStableFast)
+    ->Args({1024, 2})
+    ->Args({1024, 1})
+    ->Args({4096, 1})
+    ->Args({16384, 1})
+    ->Args({65536, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseEigen)->Arg(512)->Arg(1024)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SecularAll)
+    ->Args({56, 1})
+    ->Args({56, 4})
+    ->Args({256, 1})
+    ->Args({256, 4})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SecularAll)
+    ->Args({1024, 1})
+    ->Args({1024, 4})
+    ->Args({4096, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseEigenRogue)->Args({56, 1})->Args({256, 1})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace bladerow::benchfast
+
+BENCHMARK_MAIN();
