@@ -12,3 +12,10 @@ bladerow_add_test(test_cli_run test_cli_run.cpp)
 target_compile_definitions(test_cli_run PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
                                                 BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_run bladerow_cli)
+
+# Every shipped Rotor-12 example run by the tool, its tables against the library (~100 s of CPU;
+# label `examples`: .ci/run skips it under the sanitizers).
+bladerow_add_test(test_cli_examples test_cli_examples.cpp LABELS examples)
+target_compile_definitions(test_cli_examples PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
+                                                     BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_examples bladerow_cli)

@@ -16,126 +16,16 @@
 #include "bladerow/structure/mistuning.hpp"
 #include "bladerow/structure/random_normal.hpp"
 #include "bladerow/version.hpp"
-#include "cli_process.hpp"
+#include "example_checks.hpp"
 
 namespace {
 
 using namespace bladerow;
 using namespace bladerow::clitest;
 
-constexpr double kPi = 3.14159265358979323846;
 const std::string kExamples = std::string(BLADEROW_SOURCE_DIR) + "/examples/rotor12/";
 
-// The same double, or within `rel` (the tool runs exactly the library's code, so its numbers
-// should be bit-identical; a small tolerance only guards against a different build mode).
-void expect_close(double got, double want, double rel, const std::string& what) {
-  EXPECT_NEAR(got, want, rel * std::max(1.0, std::abs(want))) << what;
-}
-
-AeroTable table_at(double gap_chord, double stagger_deg, double k, int blades, double a) {
-  CascadeGeometry g;
-  g.gap_chord = gap_chord;
-  g.stagger = stagger_deg * kPi / 180.0;
-  AeroTable t;
-  t.per_r = cascade_coefficients_all(g, k, blades, a);
-  t.elastic_axis = a;
-  return t;
-}
-
-BladeProperties rotor12_blade() {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.omega_h = 0.357;
-  b.omega_alpha = 1.0;
-  return b;
-}
-
-void expect_modes_match(const std::string& dir, const EigenResult& want, double k) {
-  const Table eig = read_table(dir + "/eigenvalues.csv");
-  EXPECT_EQ(join_header(eig.header), "k,mode,gamma_re,gamma_im,mu_bar,nu_bar,dominant_r");
-  ASSERT_EQ(eig.rows.size(), want.modes.size());
-  for (std::size_t m = 0; m < want.modes.size(); ++m) {
-    const Eigenmode& e = want.modes[m];
-    SCOPED_TRACE("mode " + std::to_string(m));
-    EXPECT_EQ(eig.number(m, "k"), k);
-    EXPECT_EQ(eig.number(m, "mode"), static_cast<double>(m));
-    expect_close(eig.number(m, "gamma_re"), e.gamma.real(), 1e-12, "gamma_re");
-    expect_close(eig.number(m, "gamma_im"), e.gamma.imag(), 1e-12, "gamma_im");
-    expect_close(eig.number(m, "mu_bar"), e.frequency.mu_bar, 1e-12, "mu_bar");
-    expect_close(eig.number(m, "nu_bar"), e.frequency.nu_bar, 1e-12, "nu_bar");
-    EXPECT_EQ(eig.number(m, "dominant_r"), e.dominant_r);
-  }
-  // Mode shapes and phase content of the least stable mode.
-  const Table shapes = read_table(dir + "/mode_shapes.csv");
-  EXPECT_EQ(join_header(shapes.header), "k,mode,blade,h_re,h_im,alpha_re,alpha_im");
-  const Eigenmode& e = want.modes.front();
-  const auto n = static_cast<std::size_t>(e.blades.rows());
-  ASSERT_EQ(shapes.rows.size(), want.modes.size() * n);
-  for (std::size_t s = 0; s < n; ++s) {
-    EXPECT_EQ(shapes.number(s, "blade"), static_cast<double>(s));
-    expect_close(shapes.number(s, "alpha_re"), e.blades(static_cast<Eigen::Index>(s), 1).real(),
-                 1e-10, "alpha_re");
-    expect_close(shapes.number(s, "alpha_im"), e.blades(static_cast<Eigen::Index>(s), 1).imag(),
-                 1e-10, "alpha_im");
-    expect_close(shapes.number(s, "h_re"), e.blades(static_cast<Eigen::Index>(s), 0).real(), 1e-10,
-                 "h_re");
-  }
-  const Table ibpa = read_table(dir + "/mode_ibpa.csv");
-  EXPECT_EQ(join_header(ibpa.header), "k,mode,r,magnitude");
-  for (std::size_t r = 0; r < n; ++r)
-    expect_close(ibpa.number(r, "magnitude"), e.wave_content(static_cast<Eigen::Index>(r)), 1e-10,
-                 "|Y_r|");
-}
-
-// ---- the examples ----------------------------------------------------------------------------
-
-// Fig. 4: five alternating-mistuning levels; the 1 % and tuned variants against the library.
-TEST(CliRun, Fig04EigenvaluesMatchLibrary) {
-  const std::string out = scratch_dir("fig04") + "/out";
-  const Result r = run_cli({"run", kExamples + "fig04.toml", "-o", out, "--quiet"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "");
-  EXPECT_NE(r.out.find("5 runs"), std::string::npos) << r.out;
-
-  const AeroTable table = table_at(0.534, 55.6, 0.642, 56, 0.0);
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
-  {
-    SCOPED_TRACE("tuned");
-    expect_modes_match(out + "/tuned", eigen_tuned(tuned, table), 0.642);
-  }
-  {
-    SCOPED_TRACE("alt-1.0pct");
-    MistuningSpec spec;
-    spec.kind = MistuningKind::Alternating;
-    spec.level = 0.01;
-    expect_modes_match(out + "/alt-1.0pct", eigen_e_matrix(apply_mistuning(tuned, spec), table),
-                       0.642);
-    const Table blades = read_table(out + "/alt-1.0pct/blades.csv");
-    EXPECT_EQ(blades.number(0, "omega_alpha"), 1.005);
-    EXPECT_EQ(blades.number(1, "omega_alpha"), 0.995);
-  }
-  const std::string json = slurp(out + "/results.json");
-  EXPECT_NE(json.find("\"bladerow_version\": \"" + bladerow::version() + "\""), std::string::npos);
-  EXPECT_NE(json.find("\"eigen\": \"dense-e-matrix\""), std::string::npos);
-  EXPECT_NE(json.find("\"eigen\": \"tuned\""), std::string::npos);
-  EXPECT_NE(json.find("\"text\": \"# NASA Rotor 12"), std::string::npos);  // the case itself
-}
-
-// Fig. 9: random mistuning from the documented generator, seed 1.
-TEST(CliRun, Fig09RandomMistuningMatchesLibrary) {
-  const std::string out = scratch_dir("fig09") + "/out";
-  const Result r = run_cli({"run", kExamples + "fig09.toml", "-o", out, "-q"});
-  ASSERT_EQ(r.status, 0) << r.err;
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
-  const BladeRow row =
-      apply_deviations(tuned, BladeField::OmegaAlpha, random_normal_deviations(56, 0.005, 1));
-  const Table blades = read_table(out + "/blades.csv");
-  ASSERT_EQ(blades.rows.size(), 56u);
-  for (std::size_t s = 0; s < 56; ++s)
-    EXPECT_EQ(blades.number(s, "omega_alpha"), row.blades[s].omega_alpha) << "blade " << s;
-  expect_modes_match(out, eigen_e_matrix(row, table_at(0.534, 55.6, 0.642, 56, 0.0)), 0.642);
-}
+// ---- the examples (run and checked against the library in test_cli_examples.cpp) ---------
 
 TEST(CliRun, EveryExampleValidates) {
   for (const char* name :
