@@ -32,6 +32,7 @@ void BM_LeastStableFast(benchmark::State& state) {
   state.counters["gmres_iterations"] = s.gmres_iterations;
   state.counters["max_residual"] = s.max_residual;
   state.counters["certified"] = s.certified ? 1 : 0;
+  state.counters["found"] = s.found;
   if (n <= 256) {  // the returned mu_bar list against the dense list's head
     const EigenResult dense = eigen_physical(row, t);
     double worst = 0.0;

@@ -70,6 +70,9 @@ ArpackResult arpack_shift_invert(
   }
   out.info = info;
   out.restarts = iparam[2];
+  // info = 1 (maximum restarts) with no Ritz value converged: nothing to extract (zneupd would
+  // fail with info = -14); the caller sees fewer values than asked and reports it.
+  if (iparam[4] == 0) return out;
   std::vector<int> select(static_cast<std::size_t>(ncv), 1);
   std::vector<cd> d(static_cast<std::size_t>(nev) + 1);
   std::vector<cd> z(static_cast<std::size_t>(n) * nev);
@@ -78,6 +81,7 @@ ArpackResult arpack_shift_invert(
   zneupd_c(1, "A", select.data(), d.data(), z.data(), n, sigma, workev.data(), "I", n, "LM", nev,
            tolerance, resid.data(), ncv, v.data(), n, iparam, ipntr, workd.data(), workl.data(),
            lworkl, rwork.data(), &info_e);
+  if (info_e == -14) return out;  // no Ritz value accurate enough (as above)
   if (info_e != 0) {
     throw std::runtime_error("ARPACK zneupd failed with info = " + std::to_string(info_e));
   }

@@ -208,9 +208,26 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   const double radius_for_search = provable ? s.inclusion_radius : spread;
   // A shift is never put exactly on a tuned eigenvalue: a mistuned eigenvalue may sit within
   // rounding of it and make Z(sigma) numerically singular. It is moved towards less stable
-  // (larger Im gamma) by a quarter of the perturbation estimate ||H - H_0||.
+  // (larger Im gamma) by 20 times the distance from lambda to its nearest distinct tuned
+  // neighbour, at most a quarter of the perturbation estimate ||H - H_0||, at least
+  // 1e-9 |lambda|. The local spacing matters at large N: a branch that mistuning hardly moves
+  // (the bending modes of a row mistuned in omega_alpha) has N eigenvalues ~1/N apart, and a
+  // shift ||H - H_0|| / 4 away from them sees hundreds at almost the same distance, so the
+  // shift-invert Arnoldi iteration cannot separate the nearest ones (Rotor-12-like row, sigma =
+  // 1 % on omega_alpha, N = 4096: no Ritz value converged in 300 restarts). Closer to the
+  // branch's least stable end the nearest ones separate; much closer (half a spacing) Z(sigma)
+  // is so nearly singular that the preconditioned GMRES solves stall. 20 spacings: N = 1024
+  // 1.1 s instead of 4.0 s (same eigenvalues), N = 4096 27 s instead of no result.
   const auto shift_at = [&](cd lambda) {
-    return lambda + cd(0.0, 0.25 * std::max(spread, 1e-6 * std::abs(lambda)));
+    double gap = std::numeric_limits<double>::infinity();
+    for (const auto& t : tuned_modes) {
+      const double d = std::abs(t.gamma - lambda);
+      if (d > 1e-12 * std::abs(lambda)) gap = std::min(gap, d);
+    }
+    const double offset =
+        std::max(std::min(20.0 * gap, 0.25 * std::max(spread, 1e-6 * std::abs(lambda))),
+                 1e-9 * std::abs(lambda));
+    return lambda + cd(0.0, offset);
   };
   std::vector<cd> shifts;
   if (options.shift) {
