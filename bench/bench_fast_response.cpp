@@ -1,6 +1,6 @@
 // Per-frequency forced response with every blade randomly mistuned (sigma = 1 % on
 // omega_alpha; Rotor-12-like coupled row, bench_fast_common.hpp), omega/omega0 = 1, engine
-// order 11: the fast Krylov path (GMRES on the FFT operator, KLU preconditioner, q = 2,
+// order 11: the fast Krylov path (GMRES on the FFT operator, KLU preconditioner, q = 1,
 // tolerance 1e-12) against the dense physical LU and the dense E-matrix LU of solvers/, same
 // inputs, same run. Setup (assembly, FFT plans, KLU symbolic analysis) is outside the timed
 // loop for every path; the fast path is timed cold (KLU numeric factorisation + GMRES) and as

@@ -31,7 +31,11 @@ class WaveTransform;
 }
 
 struct KrylovOptions {
-  int neighbours = 2;  ///< q, >= 0: aerodynamic blocks kept each side in the preconditioner
+  /// q, >= 0: aerodynamic blocks kept each side in the preconditioner. 1 by default: at
+  /// Rotor-12 spacing (s/c = 0.534) q = 1 needs one GMRES iteration more than q = 2 (8 vs 7 at
+  /// N = 2^20, 5.5 vs 4.9 at N = 56) but its LU has 40 % fewer non-zeros, so a frequency costs
+  /// ~20 % less (bench/RESULTS.md); raise it for rows whose influence decays slowly.
+  int neighbours = 1;
   GmresOptions gmres;  ///< tolerance on the true relative residual (default 1e-12)
   FftPlanning planning = FftPlanning::Estimate;
 
