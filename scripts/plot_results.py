@@ -123,7 +123,10 @@ def plot_eigenvalues(result_dir, results, out, prefix):
         ax.set_xlabel(r"$\bar\mu$ = growth rate / $\omega_0$  (flutter when > 0)")
         ax.set_ylabel(r"$\bar\nu$ = frequency / $\omega_0$")
         what = "root locus over k" if k is None else "eigenvalues at k = %g" % k
-        ax.set_title("%s\n%s" % (title_of(results, 75), what), fontsize=9)
+        title = title_of(results, 75)
+        if what not in title.replace("\n", " "):  # the case title may already say it
+            title += "\n" + what
+        ax.set_title(title, fontsize=9)
         ax.ticklabel_format(axis="x", style="sci", scilimits=(-2, 2))
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
