@@ -39,7 +39,13 @@ TEST(SolverChoice, AutoPicksByStructure) {
   EXPECT_EQ(pick(rogue, SolveRequest::Response), SolverChoice::Woodbury);
   EXPECT_EQ(pick(rogue, SolveRequest::AllEigenvalues), SolverChoice::Woodbury);
   EXPECT_EQ(pick(random, SolveRequest::Response), SolverChoice::Krylov);
-  EXPECT_EQ(pick(random, SolveRequest::Sweep, 500), SolverChoice::Schur);
+  // The Schur form pays only for many frequencies (cost model in solver_choice.cpp): at
+  // N = 56 coupled from ~550 on, at N = 40 from ~280.
+  EXPECT_EQ(pick(random, SolveRequest::Sweep, 5000), SolverChoice::Schur);
+  EXPECT_EQ(pick(random, SolveRequest::Sweep, 500), SolverChoice::Krylov);
+  const BladeRow random40 = fasttest::make_row(40, DofModel::Coupled, Kind::Random, true);
+  EXPECT_EQ(pick(random40, SolveRequest::Sweep, 1000), SolverChoice::Schur);
+  EXPECT_EQ(pick(random40, SolveRequest::Sweep, 100), SolverChoice::Krylov);
   EXPECT_EQ(pick(random, SolveRequest::Sweep, 2), SolverChoice::Krylov);
   EXPECT_EQ(pick(random, SolveRequest::AllEigenvalues), SolverChoice::Dense);
   EXPECT_EQ(pick(random, SolveRequest::LeastStable), SolverChoice::Dense);

@@ -106,15 +106,21 @@ SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequenc
       plan.solver = n <= 16 ? SolverChoice::Dense : SolverChoice::Krylov;
       plan.reason = n <= 16 ? "tiny row" : "every blade mistuned: GMRES + KLU";
       break;
-    case SolveRequest::Sweep:
-      if (n <= 512 && frequencies >= std::max<long long>(4, n / 16)) {
+    case SolveRequest::Sweep: {
+      // Cost model from bench/RESULTS.md (2-core Xeon, one thread; n here is N d): Schur form
+      // of H ~1.3e-8 n^3 s once + triangular solve ~1.8e-9 n^2 s per frequency, against GMRES +
+      // KLU refactorisation ~1e-6 N s per frequency. N = 56 coupled: Schur pays from ~550
+      // frequencies on; N = 32 from ~120.
+      const double nd = static_cast<double>(n), f = static_cast<double>(frequencies);
+      if (n <= 512 && frequencies >= 4 &&
+          1.3e-8 * nd * nd * nd + 1.8e-9 * nd * nd * f < 1e-6 * (nd / d) * f) {
         plan.solver = SolverChoice::Schur;
         plan.reason = std::to_string(frequencies) + " frequencies amortise one Schur form";
       } else {
         plan.solver = n <= 16 ? SolverChoice::Dense : SolverChoice::Krylov;
         plan.reason = n <= 16 ? "tiny row" : "GMRES + KLU per frequency (refactor)";
       }
-      break;
+    } break;
     case SolveRequest::AllEigenvalues:
       plan.solver = SolverChoice::Dense;
       plan.reason = "all eigenvalues of a row with many mistuned blades: dense Schur";
