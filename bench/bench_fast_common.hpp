@@ -24,35 +24,23 @@
 #include "bladerow/solvers/aero_table.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/mistuning.hpp"
+#include "flutter/rotor12_case.hpp"
 
 namespace bladerow::benchfast {
 
 inline constexpr double kReducedFrequency = 1.2;
 
-inline BladeProperties rotor12_blade() {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.x_alpha = 0.0;
-  b.a = 0.0;
-  b.omega_alpha = 1.0;
-  b.omega_h = 0.357;
-  b.zeta_h = 0.002;
-  b.zeta_alpha = 0.002;
-  return b;
-}
+namespace r12 = detail::rotor12;
 
-inline CascadeGeometry rotor12_geometry() {
-  CascadeGeometry g;
-  g.gap_chord = 0.534;
-  g.stagger = 55.6 * M_PI / 180.0;
-  return g;
+/// Rotor 12's blade (flutter/rotor12_case.hpp) with zeta_h = zeta_alpha = 0.002.
+inline BladeProperties rotor12_blade() {
+  return r12::blade(0.0, r12::kOmegaHRatio, 0.002);
 }
 
 inline AeroTable whitehead_table(int n) {
   AeroTable t;
   t.elastic_axis = 0.0;
-  t.per_r = cascade_coefficients_all(rotor12_geometry(), kReducedFrequency, n, 0.0);
+  t.per_r = cascade_coefficients_all(r12::geometry(), kReducedFrequency, n, 0.0);
   return t;
 }
 

@@ -18,6 +18,7 @@
 #include "bladerow/solvers/tuned.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "cli_process.hpp"
+#include "flutter/rotor12_case.hpp"
 
 namespace bladerow::clitest {
 
@@ -39,19 +40,11 @@ inline AeroTable table_at(double gap_chord, double stagger_deg, double k, int bl
   return t;
 }
 
-/// NASA Rotor 12 as the examples read table 1 (examples/rotor12/*.toml): s/c = 0.534, stagger
-/// 55.6 deg, N = 56, mu = 258.5, r_alpha = 0.5774 about mid-chord, omega_h/omega0 = 0.357.
+/// NASA Rotor 12 as the examples read table 1 (examples/rotor12/*.toml and
+/// flutter/rotor12_case.hpp): the cascade tables of its 56 phase angles at k about axis a.
 inline AeroTable rotor12_table(double k, double a) {
-  return table_at(0.534, 55.6, k, 56, a);
-}
-
-inline BladeProperties rotor12_blade() {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.omega_h = 0.357;
-  b.omega_alpha = 1.0;
-  return b;
+  namespace r12 = detail::rotor12;
+  return table_at(r12::kGapChord, r12::kStaggerDeg, k, r12::kBlades, a);
 }
 
 /// eigenvalues.csv, mode_shapes.csv and mode_ibpa.csv of one `[modes]` run against `want`
@@ -139,9 +132,10 @@ inline void expect_neutral_point(const Table& f, std::size_t i, const BladeRow& 
 }
 
 /// Rows of response.csv / response_tuned.csv (every `stride`-th) against the library's
-/// response of `row` (`tuned`: the per-r tuned solver) at the row's omega/omega0.
+/// response of `row` (`tuned`: the per-r tuned solver) at the row's omega/omega0; `table` is
+/// the aerodynamics at reduced frequency k (the k column).
 inline void expect_response_rows(const Table& t, const BladeRow& row, const AeroTable& table,
-                                 bool tuned, std::size_t stride, double amplitude = 1.0) {
+                                 double k, bool tuned, std::size_t stride, double amplitude = 1.0) {
   EXPECT_EQ(join_header(t.header), "R,k,omega_ratio,blade,h_re,h_im,alpha_re,alpha_im");
   ASSERT_FALSE(t.rows.empty());
   for (std::size_t i = 0; i < t.rows.size(); i += stride) {
@@ -153,6 +147,7 @@ inline void expect_response_rows(const Table& t, const BladeRow& row, const Aero
     const ForcedResponse want =
         tuned ? response_tuned(row, table, wake, w) : response_e_matrix(row, table, wake, w);
     const double scale = want.blades.cwiseAbs().maxCoeff();
+    EXPECT_EQ(t.number(i, "k"), k) << "row " << i;
     EXPECT_NEAR(t.number(i, "h_re"), want.blades(s, 0).real(), 1e-10 * scale) << "row " << i;
     EXPECT_NEAR(t.number(i, "h_im"), want.blades(s, 0).imag(), 1e-10 * scale) << "row " << i;
     EXPECT_NEAR(t.number(i, "alpha_re"), want.blades(s, 1).real(), 1e-10 * scale) << "row " << i;

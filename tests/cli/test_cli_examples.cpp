@@ -25,6 +25,8 @@ namespace {
 using namespace bladerow;
 using namespace bladerow::clitest;
 
+namespace r12 = bladerow::detail::rotor12;
+
 const std::string kExamples = std::string(BLADEROW_SOURCE_DIR) + "/examples/rotor12/";
 
 /// Runs examples/rotor12/<name>.toml into a scratch folder; returns the folder.
@@ -38,12 +40,7 @@ std::string run_example(const std::string& name, const std::string& expect_runs)
 }
 
 BladeRow alternating(const BladeRow& tuned, double level) {
-  if (level == 0.0) return tuned;
-  MistuningSpec spec;
-  spec.kind = MistuningKind::Alternating;
-  spec.field = BladeField::OmegaAlpha;
-  spec.level = level;
-  return apply_mistuning(tuned, spec);
+  return parameter_row_factory(tuned, SweptParameter::AlternatingMistuning)(level);
 }
 
 BladeProperties damped(BladeProperties b, double zeta_h, double zeta_alpha) {
@@ -55,7 +52,7 @@ BladeProperties damped(BladeProperties b, double zeta_h, double zeta_alpha) {
 /// Rotor 12 blade with the elastic axis at a = -0.5 or +0.5 as the case files of figs. 11-12
 /// give it (table 1: r_alpha = 0.7638, c.g. at mid-chord, x_alpha = -a), or a = 0.
 BladeProperties rotor12_at(double a) {
-  BladeProperties b = rotor12_blade();
+  BladeProperties b = r12::blade();
   if (a != 0.0) {
     b.a = a;
     b.r_alpha = 0.7638;
@@ -97,15 +94,12 @@ void expect_library_search(const std::string& dir, std::size_t row_index, const 
                            double k_min, double k_max, int k_points) {
   const Table f = read_table(dir + "/flutter.csv");
   ASSERT_EQ(f.text(row_index, "status"), "flutter");
-  CascadeGeometry g;
-  g.gap_chord = 0.534;
-  g.stagger = 55.6 * kPi / 180.0;
   FlutterOptions o;
   o.locus.k_min = k_min;
   o.locus.k_max = k_max;
   o.locus.k_points = k_points;
   o.refine_all = false;
-  const FlutterSummary s = find_flutter(row, g, o);
+  const FlutterSummary s = find_flutter(row, r12::geometry(), o);
   ASSERT_EQ(s.status, FlutterStatus::Flutter) << s.BriefReport();
   EXPECT_NEAR(s.critical()->k, f.number(row_index, "k_F"), 1e-6 * s.critical()->k);
   EXPECT_NEAR(s.flutter_speed(), f.number(row_index, "V_F"), 1e-6 * s.flutter_speed());
@@ -118,7 +112,7 @@ void expect_library_search(const std::string& dir, std::size_t row_index, const 
 TEST(CliExamples, Fig04EigenvaluesMatchLibrary) {
   const std::string out = run_example("fig04", "5 runs");
   const AeroTable table = rotor12_table(0.642, 0.0);
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
+  const BladeRow tuned = make_tuned_row(56, r12::blade(), DofModel::TorsionOnly);
   {
     SCOPED_TRACE("tuned");
     expect_modes_match(out + "/tuned", eigen_tuned(tuned, table), 0.642);
@@ -141,7 +135,7 @@ TEST(CliExamples, Fig04EigenvaluesMatchLibrary) {
 TEST(CliExamples, Fig05ModesMatchLibrary) {
   const std::string out = run_example("fig05", "2 runs");
   const AeroTable table = rotor12_table(0.642, 0.0);
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
+  const BladeRow tuned = make_tuned_row(56, r12::blade(), DofModel::TorsionOnly);
   for (const auto& [name, level] : {std::pair<const char*, double>{"alt-1.0pct", 0.01},
                                     std::pair<const char*, double>{"alt-1.5pct", 0.015}}) {
     SCOPED_TRACE(name);
@@ -153,7 +147,7 @@ TEST(CliExamples, Fig05ModesMatchLibrary) {
 TEST(CliExamples, Fig08ModesMatchLibrary) {
   const std::string out = run_example("fig08", "2 runs");
   const AeroTable table = rotor12_table(0.642, 0.0);
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
+  const BladeRow tuned = make_tuned_row(56, r12::blade(), DofModel::TorsionOnly);
   expect_modes_match(out + "/tuned", eigen_tuned(tuned, table), 0.642);
   MistuningSpec spec;
   spec.kind = MistuningKind::RandomNormal;
@@ -167,7 +161,7 @@ TEST(CliExamples, Fig08ModesMatchLibrary) {
 // Fig. 9: random mistuning from the documented generator, seed 1.
 TEST(CliExamples, Fig09RandomMistuningMatchesLibrary) {
   const std::string out = run_example("fig09", "1 run");
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly);
+  const BladeRow tuned = make_tuned_row(56, r12::blade(), DofModel::TorsionOnly);
   const BladeRow row =
       apply_deviations(tuned, BladeField::OmegaAlpha, random_normal_deviations(56, 0.005, 1));
   const Table blades = read_table(out + "/blades.csv");
@@ -187,7 +181,7 @@ TEST(CliExamples, Fig06RootLocusAndMistuningSweep) {
     const std::string dir = out + (damp ? "/damped" : "/undamped");
     SCOPED_TRACE(dir);
     const BladeRow tuned =
-        make_tuned_row(56, damped(rotor12_blade(), 0.0, damp ? 0.002 : 0.0), DofModel::TorsionOnly);
+        make_tuned_row(56, damped(r12::blade(), 0.0, damp ? 0.002 : 0.0), DofModel::TorsionOnly);
     const Table locus = read_table(dir + "/eigenvalues.csv");
     ASSERT_EQ(locus.rows.size() % 56, 0u);
     ASSERT_GE(locus.rows.size(), 30u * 56u);
@@ -203,9 +197,9 @@ TEST(CliExamples, Fig06RootLocusAndMistuningSweep) {
         dir, "mistuning-level", 11, [&](double level) { return alternating(tuned, level); });
     EXPECT_EQ(flutter, 11);  // every level flutters inside k in [0.2, 1.5] (docs/flutter.md)
   }
-  expect_library_search(
-      out + "/undamped", 2,
-      alternating(make_tuned_row(56, rotor12_blade(), DofModel::TorsionOnly), 0.005), 0.2, 1.5, 30);
+  expect_library_search(out + "/undamped", 2,
+                        alternating(make_tuned_row(56, r12::blade(), DofModel::TorsionOnly), 0.005),
+                        0.2, 1.5, 30);
 }
 
 // Fig. 10: flutter speed vs elastic axis (a = -0.5, 0, 0.5; c.g. at mid-chord), torsion only
@@ -220,8 +214,7 @@ TEST(CliExamples, Fig10ElasticAxisSweep) {
   for (const Variant& v : {Variant{"torsion", DofModel::TorsionOnly, 0.357},
                            Variant{"coupled-wh0.357", DofModel::Coupled, 0.357},
                            Variant{"coupled-wh1", DofModel::Coupled, 1.0}}) {
-    BladeProperties base = damped(rotor12_blade(), 0.002, 0.002);
-    base.omega_h = v.omega_h;
+    const BladeProperties base = r12::blade(0.0, v.omega_h, 0.002);
     const int flutter = check_flutter_table(out + "/" + v.name, "elastic-axis", 3, [&](double a) {
       return make_tuned_row(56, move_elastic_axis(base, a), v.dof);
     });
@@ -229,8 +222,7 @@ TEST(CliExamples, Fig10ElasticAxisSweep) {
   }
   // The sweep moves the axis of the a = 0 blade (r_alpha = sqrt(0.5774^2 + 0.25) = 0.76385 at
   // a = 0.5, not the table's rounded 0.7638).
-  BladeProperties b = damped(move_elastic_axis(rotor12_blade(), 0.5), 0.002, 0.002);
-  b.omega_h = 1.0;
+  const BladeProperties b = r12::blade(0.5, 1.0, 0.002);
   expect_library_search(out + "/coupled-wh1", 2, make_tuned_row(56, b, DofModel::Coupled), 0.2, 4.0,
                         40);
 }
@@ -290,11 +282,11 @@ TEST(CliExamples, Fig13ResponseMatchesLibrary) {
     const std::string dir = out + (damp ? "/damped" : "/undamped");
     SCOPED_TRACE(dir);
     const double z = damp ? 0.002 : 0.0;
-    const BladeRow tuned = make_tuned_row(56, damped(rotor12_blade(), z, z), DofModel::Coupled);
+    const BladeRow tuned = make_tuned_row(56, damped(r12::blade(), z, z), DofModel::Coupled);
     const Table mistuned = read_table(dir + "/response.csv");
     EXPECT_GE(mistuned.rows.size(), 2u * 201u * 56u);  // refinement adds points
-    expect_response_rows(mistuned, alternating(tuned, 0.01), table, false, 557);
-    expect_response_rows(read_table(dir + "/response_tuned.csv"), tuned, table, true, 557);
+    expect_response_rows(mistuned, alternating(tuned, 0.01), table, 1.2, false, 557);
+    expect_response_rows(read_table(dir + "/response_tuned.csv"), tuned, table, 1.2, true, 557);
   }
 }
 
@@ -302,11 +294,11 @@ TEST(CliExamples, Fig13ResponseMatchesLibrary) {
 TEST(CliExamples, Fig14RandomResponseMatchesLibrary) {
   const std::string out = run_example("fig14", "1 run");
   const AeroTable table = rotor12_table(1.2, 0.0);
-  const BladeRow tuned = make_tuned_row(56, rotor12_blade(), DofModel::Coupled);
+  const BladeRow tuned = make_tuned_row(56, r12::blade(), DofModel::Coupled);
   const BladeRow row =
       apply_deviations(tuned, BladeField::OmegaAlpha, random_normal_deviations(56, 0.005, 1));
-  expect_response_rows(read_table(out + "/response.csv"), row, table, false, 557);
-  expect_response_rows(read_table(out + "/response_tuned.csv"), tuned, table, true, 557);
+  expect_response_rows(read_table(out + "/response.csv"), row, table, 1.2, false, 557);
+  expect_response_rows(read_table(out + "/response_tuned.csv"), tuned, table, 1.2, true, 557);
 }
 
 }  // namespace

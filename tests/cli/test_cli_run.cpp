@@ -102,23 +102,8 @@ wake_amplitude = 0.5
     const bool tuned = std::string(name) == "response_tuned.csv";
     SCOPED_TRACE(name);
     const Table t = read_table(out + "/" + name);
-    EXPECT_EQ(join_header(t.header), "R,k,omega_ratio,blade,h_re,h_im,alpha_re,alpha_im");
     ASSERT_GE(t.rows.size(), 2u * 21u * 5u);  // refinement adds points
-    for (std::size_t i = 0; i < t.rows.size(); i += 7) {
-      WakeExcitation wake;
-      wake.engine_order = static_cast<int>(t.number(i, "R"));
-      wake.amplitude = 0.5;
-      const double w = t.number(i, "omega_ratio");
-      const auto s = static_cast<Eigen::Index>(t.number(i, "blade"));
-      const ForcedResponse want = tuned ? response_tuned(small_tuned_row(), table, wake, w)
-                                        : response_e_matrix(row, table, wake, w);
-      const double scale = want.blades.cwiseAbs().maxCoeff();
-      EXPECT_EQ(t.number(i, "k"), 0.8);
-      EXPECT_NEAR(t.number(i, "h_re"), want.blades(s, 0).real(), 1e-10 * scale);
-      EXPECT_NEAR(t.number(i, "h_im"), want.blades(s, 0).imag(), 1e-10 * scale);
-      EXPECT_NEAR(t.number(i, "alpha_re"), want.blades(s, 1).real(), 1e-10 * scale);
-      EXPECT_NEAR(t.number(i, "alpha_im"), want.blades(s, 1).imag(), 1e-10 * scale);
-    }
+    expect_response_rows(t, tuned ? small_tuned_row() : row, table, 0.8, tuned, 7, 0.5);
   }
   const Table peaks = read_table(out + "/response_peaks.csv");
   EXPECT_EQ(join_header(peaks.header), "R,row,dof,omega_ratio,blade,amplitude");
