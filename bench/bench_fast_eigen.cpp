@@ -20,6 +20,8 @@ void BM_LeastStableFast(benchmark::State& state) {
   const AeroTable& t = table(n);
   LeastStableOptions options;
   options.max_shifts = static_cast<int>(state.range(1));
+  options.preconditioner =
+      state.range(2) == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
   LeastStableSummary s;
   EigenResult out;
   for (auto _ : state) {
@@ -28,6 +30,7 @@ void BM_LeastStableFast(benchmark::State& state) {
   }
   state.counters["N"] = n;
   state.counters["shifts"] = s.shifts;
+  state.counters["circulant_shifts"] = s.circulant_shifts;
   state.counters["solves"] = s.operator_solves;
   state.counters["gmres_iterations"] = s.gmres_iterations;
   state.counters["max_residual"] = s.max_residual;
@@ -84,20 +87,31 @@ void BM_DenseEigenRogue(benchmark::State& state) {
   state.counters["N"] = n;
 }
 
-// Second argument: max_shifts (2 = the default; 1 = one shift-invert run, at the tuned branch
-// holding the least stable tuned mode, for the largest rows).
+// Second argument: max_shifts (2 = the default: the bending and the torsion branch; 1 = one
+// shift-invert run, at the branch holding the least stable tuned mode). Third: the shift
+// solves' preconditioner, 0 = Auto (the default: circulant or truncated KLU, whichever needs
+// fewer GMRES iterations at the shift), 1 = the truncated KLU one forced (the only one before
+// circulant_preconditioner.hpp; N = 2^14 took 587 s with it).
 BENCHMARK(BM_LeastStableFast)
-    ->Args({56, 2})
-    ->Args({256, 2})
-    ->Args({56, 1})
-    ->Args({256, 1})
+    ->Args({56, 2, 0})
+    ->Args({256, 2, 0})
+    ->Args({56, 1, 0})
+    ->Args({256, 1, 0})
+    ->Args({56, 1, 1})
+    ->Args({256, 1, 1})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeastStableFast)
-    ->Args({1024, 2})
-    ->Args({1024, 1})
-    ->Args({4096, 1})
-    ->Args({16384, 1})
-    ->Args({65536, 1})
+    ->Args({1024, 2, 0})
+    ->Args({1024, 1, 0})
+    ->Args({1024, 1, 1})
+    ->Args({4096, 2, 0})
+    ->Args({4096, 1, 0})
+    ->Args({4096, 1, 1})
+    ->Args({16384, 2, 0})
+    ->Args({16384, 1, 0})
+    ->Args({32768, 1, 0})
+    ->Args({65536, 2, 0})
+    ->Args({65536, 1, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);

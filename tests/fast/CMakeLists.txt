@@ -4,6 +4,7 @@ bladerow_add_test(test_fast
   test_secular_eigen.cpp
   test_krylov.cpp
   test_least_stable.cpp
+  test_circulant_preconditioner.cpp
   test_schur_sweep.cpp
   test_solver_choice.cpp
   test_operators_concept.cpp)

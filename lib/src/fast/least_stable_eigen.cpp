@@ -44,6 +44,7 @@ void LeastStableOptions::validate() const {
   if (!(tolerance > 0.0)) bad("tolerance must be > 0");
   if (max_restarts < 1) bad("max_restarts must be >= 1");
   if (max_shifts < 1) bad("max_shifts must be >= 1");
+  if (coarse_waves < 0) bad("coarse_waves must be >= 0 (got " + std::to_string(coarse_waves) + ")");
   if (shift && !(std::isfinite(shift->real()) && std::isfinite(shift->imag()))) {
     bad("shift must be finite");
   }
@@ -55,7 +56,8 @@ std::string LeastStableSummary::BriefReport() const {
   os << ToString(method) << ": " << requested << " least stable of " << found
      << " found near sigma = " << shift << " (radius " << search_radius << "), " << operator_solves
      << " solves, " << gmres_iterations << " GMRES iterations, " << arnoldi_restarts
-     << " restarts, " << shifts << " shifts, max residual " << max_residual << ", Bauer-Fike rho "
+     << " restarts, " << shifts << " shifts (" << circulant_shifts
+     << " circulant-preconditioned), max residual " << max_residual << ", Bauer-Fike rho "
      << inclusion_radius << ", mu_bar bound outside " << mu_bar_bound
      << (certified ? " (certified)" : " (not certified)");
   return os.str();
@@ -179,6 +181,11 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   auto solver = std::make_shared<const KrylovSolver>(row, table, options.krylov);
   const RowImpedance& model = solver->model();
   const int n = static_cast<int>(model.size());
+  if (options.preconditioner == ShiftPreconditioner::Circulant && !model.common_axis()) {
+    throw std::invalid_argument(
+        "LeastStableOptions: preconditioner = circulant needs every blade on one elastic axis "
+        "(the row's axes differ; use auto or truncated)");
+  }
   if (options.count > n) {
     throw std::invalid_argument("least_stable_eigen: count = " + std::to_string(options.count) +
                                 " exceeds the N d = " + std::to_string(n) + " eigenvalues");
@@ -280,7 +287,8 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
     const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
     for (int i = 0; i < n; ++i) start(i) = cd(z[2 * i], z[2 * i + 1]);
     auto run_shift = [&](cd sigma) {
-      const MistunedShiftSolver shift_solver = op.shift_solver(sigma);
+      const MistunedShiftSolver shift_solver =
+          op.shift_solver(sigma, options.preconditioner, options.coarse_waves);
       const auto apply = [&](const cd* x, cd* y) {
         const Eigen::Map<const Eigen::VectorXcd> xin(x, n);
         Eigen::Map<Eigen::VectorXcd>(y, n) = shift_solver.solve(xin);
@@ -290,6 +298,7 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
       s.operator_solves += shift_solver.operator_solves();
       s.max_inner_residual = std::max(s.max_inner_residual, shift_solver.worst_residual());
       s.gmres_iterations += shift_solver.gmres_iterations();
+      if (shift_solver.preconditioner() == ShiftPreconditioner::Circulant) ++s.circulant_shifts;
       s.arnoldi_restarts += res.restarts;
       double radius = 0.0;
       for (Eigen::Index j = 0; j < res.values.size(); ++j) {

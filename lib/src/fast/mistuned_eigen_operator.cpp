@@ -4,11 +4,119 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bladerow/operators/singular_system_error.hpp"
+
 namespace bladerow {
 
+namespace {
+// The circulant preconditioner's trial solve of an Auto shift solver stops here: a shift where
+// it needs more is one where the mistuning dominates (mistuned_eigen_operator.hpp).
+constexpr int kCirculantTrialIterations = 50;
+}  // namespace
+
+std::string ToString(ShiftPreconditioner p) {
+  switch (p) {
+    case ShiftPreconditioner::Auto:
+      return "auto";
+    case ShiftPreconditioner::Truncated:
+      return "truncated";
+    case ShiftPreconditioner::Circulant:
+      return "circulant";
+  }
+  return "?";
+}
+
 MistunedShiftSolver::MistunedShiftSolver(std::shared_ptr<const KrylovSolver> solver,
-                                         KrylovFactor factor)
-    : solver_(std::move(solver)), factor_(std::move(factor)), stats_(std::make_shared<Stats>()) {}
+                                         std::complex<double> sigma, ShiftPreconditioner which,
+                                         int coarse_waves)
+    : solver_(std::move(solver)), sigma_(sigma), stats_(std::make_shared<Stats>()) {
+  const RowImpedance& model = solver_->model();
+  if (which == ShiftPreconditioner::Truncated) {
+    truncated_ = std::make_shared<const KrylovFactor>(solver_->factor(sigma));
+    stats_->chosen = which;
+    return;
+  }
+  if (which == ShiftPreconditioner::Circulant) {
+    circulant_ = std::make_shared<const CirculantPreconditioner>(model, sigma, coarse_waves);
+    stats_->chosen = which;
+    return;
+  }
+  // Auto: whichever can be set up; both singular is an error.
+  std::string why;
+  if (model.common_axis()) {
+    try {
+      circulant_ = std::make_shared<const CirculantPreconditioner>(model, sigma, coarse_waves);
+    } catch (const SingularSystemError& e) {
+      why = e.what();
+    }
+  }
+  try {
+    truncated_ = std::make_shared<const KrylovFactor>(solver_->factor(sigma));
+  } catch (const SingularSystemError&) {
+    if (!circulant_) throw;
+  }
+  if (!circulant_) stats_->chosen = ShiftPreconditioner::Truncated;
+  if (!truncated_) stats_->chosen = ShiftPreconditioner::Circulant;
+}
+
+GmresSummary MistunedShiftSolver::solve_circulant(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x,
+                                                  int max_iterations) const {
+  const RowImpedance* model = &solver_->model();
+  const CirculantPreconditioner* p = circulant_.get();
+  const std::complex<double> sigma = sigma_;
+  GmresOptions o = solver_->options().gmres;
+  o.max_iterations = max_iterations;
+  x = Eigen::VectorXcd::Zero(kb.size());
+  return gmres([model, sigma](const Eigen::Ref<const Eigen::VectorXcd>& in,
+                              Eigen::Ref<Eigen::VectorXcd> out) { model->apply(sigma, in, out); },
+               [p](const Eigen::Ref<const Eigen::VectorXcd>& in, Eigen::Ref<Eigen::VectorXcd> out) {
+                 p->apply(in, out);
+               },
+               kb, x, o);
+}
+
+GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const {
+  const int limit = solver_->options().gmres.max_iterations;
+  if (stats_->chosen == ShiftPreconditioner::Circulant) return solve_circulant(kb, x, limit);
+  if (stats_->chosen == ShiftPreconditioner::Truncated) {
+    x.resize(0);
+    return truncated_->solve(kb, x).gmres;
+  }
+  // Auto, first solve: the trial (see the header).
+  Eigen::VectorXcd xc;
+  const GmresSummary c = solve_circulant(kb, xc, std::min(limit, kCirculantTrialIterations));
+  if (!c.converged()) {
+    stats_->iterations += c.iterations;
+    stats_->chosen = ShiftPreconditioner::Truncated;
+    x.resize(0);
+    return truncated_->solve(kb, x).gmres;
+  }
+  if (c.iterations > 1) {
+    KrylovOptions capped = solver_->options();
+    capped.gmres.max_iterations = c.iterations - 1;
+    Eigen::VectorXcd xt = Eigen::VectorXcd::Zero(kb.size());
+    const RowImpedance* model = &solver_->model();
+    const std::complex<double> sigma = sigma_;
+    const KrylovFactor* lu = truncated_.get();
+    const GmresSummary t =
+        gmres([model, sigma](const Eigen::Ref<const Eigen::VectorXcd>& in,
+                             Eigen::Ref<Eigen::VectorXcd> out) { model->apply(sigma, in, out); },
+              [lu](const Eigen::Ref<const Eigen::VectorXcd>& in, Eigen::Ref<Eigen::VectorXcd> out) {
+                out = lu->solve_truncated(in);
+              },
+              kb, xt, capped.gmres);
+    if (t.converged()) {
+      stats_->iterations += c.iterations;
+      stats_->chosen = ShiftPreconditioner::Truncated;
+      x = std::move(xt);
+      return t;
+    }
+    stats_->iterations += t.iterations;
+  }
+  stats_->chosen = ShiftPreconditioner::Circulant;
+  x = std::move(xc);
+  return c;
+}
 
 Eigen::MatrixXcd MistunedShiftSolver::solve(const Eigen::Ref<const Eigen::MatrixXcd>& b) const {
   const RowImpedance& model = solver_->model();
@@ -21,17 +129,17 @@ Eigen::MatrixXcd MistunedShiftSolver::solve(const Eigen::Ref<const Eigen::Matrix
   Eigen::VectorXcd kb(b.rows()), x;
   for (Eigen::Index j = 0; j < b.cols(); ++j) {
     model.apply_stiffness(b.col(j), kb);  // (H - sigma)^{-1} b = Z(sigma)^{-1} K b
-    x.resize(0);
-    const KrylovSummary s = factor_.solve(kb, x);
+    const GmresSummary s = solve_one(kb, x);
     ++stats_->solves;
-    stats_->iterations += s.gmres.iterations;
-    stats_->worst_residual = std::max(stats_->worst_residual, s.gmres.relative_residual);
+    stats_->iterations += s.iterations;
+    stats_->worst_residual = std::max(stats_->worst_residual, s.relative_residual);
     // Near an eigenvalue Z(sigma) is ill-conditioned and the relative residual's rounding
     // floor is about eps cond(Z); a stagnated solve is accepted down to 1e-6 (the Arnoldi
     // relation then holds to that accuracy, recorded in worst_residual; the eigenpairs are
     // checked on the exact operator).
-    if (!s.gmres.converged() && !(s.gmres.relative_residual <= 1e-6)) {
-      throw std::runtime_error("MistunedShiftSolver: " + s.BriefReport());
+    if (!s.converged() && !(s.relative_residual <= 1e-6)) {
+      throw std::runtime_error("MistunedShiftSolver (" + ToString(stats_->chosen) +
+                               " preconditioner): " + s.BriefReport());
     }
     out.col(j) = x;
   }
@@ -52,7 +160,13 @@ void MistunedEigenOperator::perform_op(const Eigen::Ref<const Eigen::VectorXcd>&
 }
 
 MistunedShiftSolver MistunedEigenOperator::shift_solver(std::complex<double> sigma) const {
-  return MistunedShiftSolver(solver_, solver_->factor(sigma));
+  return shift_solver(sigma, ShiftPreconditioner::Truncated);
+}
+
+MistunedShiftSolver MistunedEigenOperator::shift_solver(std::complex<double> sigma,
+                                                        ShiftPreconditioner which,
+                                                        int coarse_waves) const {
+  return MistunedShiftSolver(solver_, sigma, which, coarse_waves);
 }
 
 }  // namespace bladerow

@@ -3,7 +3,11 @@
 // solvers/complex_frequency.hpp) of a row with every blade mistuned, by shift-invert Arnoldi
 // (ARPACK-NG znaupd/zneupd, private) on the mistuned eigen-operator H = K^{-1}(M + A)
 // (mistuned_eigen_operator.hpp): each operator application is one GMRES solve with the exact
-// FFT-applied Z(sigma), preconditioned by the KLU factors of Z_q(sigma).
+// FFT-applied Z(sigma), preconditioned per shift by the KLU factors of Z_q(sigma) or by the
+// circulant-plus-coarse-waves preconditioner (circulant_preconditioner.hpp), by default
+// whichever needs fewer iterations on the shift's first solve (ShiftPreconditioner::Auto). The
+// circulant one is what keeps the bending-branch shifts of a row mistuned in omega_alpha at
+// ~10 GMRES iterations for any N (the KLU one needs ~N there, bench/RESULTS.md).
 //
 // Shifts: unless one is given, taken from the tuned eigenvalues of the row's MEAN blade (every
 // property averaged; tuned_symbol.hpp), since mistuning moves eigenvalues by about the
@@ -37,6 +41,7 @@
 #include <string>
 
 #include "bladerow/fast/krylov_solver.hpp"
+#include "bladerow/fast/mistuned_eigen_operator.hpp"
 #include "bladerow/solvers/eigenmode.hpp"
 
 namespace bladerow {
@@ -58,6 +63,9 @@ struct LeastStableOptions {
   int max_shifts = 2;        ///< shift-invert runs at most (see "Shifts" above), >= 1
   std::optional<std::complex<double>> shift;  ///< unset: chosen from the tuned eigenvalues
   KrylovOptions krylov = eigen_krylov_defaults();
+  /// Of the shift solves (mistuned_eigen_operator.hpp); Circulant needs one elastic axis.
+  ShiftPreconditioner preconditioner = ShiftPreconditioner::Auto;
+  int coarse_waves = kDefaultCoarseWaves;  ///< of the circulant preconditioner, >= 0
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;
@@ -72,6 +80,7 @@ struct LeastStableSummary {
   int gmres_iterations = 0;    ///< in total
   int arnoldi_restarts = 0;
   int shifts = 0;                   ///< shift-invert runs
+  int circulant_shifts = 0;         ///< of them, run with the circulant preconditioner
   double max_residual = 0.0;        ///< worst ||Z(gamma) x|| / (||Z||_est ||x||) of those returned
   double max_inner_residual = 0.0;  ///< worst relative residual of the shift-invert solves
   double search_radius = 0.0;       ///< max |gamma - sigma| over the found eigenvalues

@@ -3,16 +3,35 @@
 // solvers/physical_system.hpp), as a LinearOperator (operators/linear_operator.hpp) whose
 // products cost O(N log N) (row_impedance.hpp) and whose shift-invert solves
 //   (H - sigma I)^{-1} b = Z(sigma)^{-1} K b
-// run GMRES on the exact Z(sigma), preconditioned by the KLU factors of Z_q(sigma)
-// (krylov_solver.hpp). The factorisation is done once per shift; each solve reports its GMRES
-// statistics, accumulated in the solver (operator_solves, iterations, worst residual).
+// run GMRES on the exact Z(sigma), right-preconditioned by one of (set up once per shift)
+//  * Truncated: the KLU factors of Z_q(sigma), q neighbours of aerodynamic coupling plus the
+//    exact mistuning (krylov_solver.hpp, truncated_impedance.hpp);
+//  * Circulant: the exact aerodynamics with the mean structure, plus the mistuning coupling
+//    among the coarse waves nearest singular (circulant_preconditioner.hpp; one axis only);
+//  * Auto: on the first solve both are tried, the circulant one first with at most 50
+//    iterations, then the truncated one with at most one iteration fewer than the circulant
+//    one needed; the one that converged in fewer iterations is kept for every later solve
+//    (deterministic; the truncated one if the circulant one is unavailable or did not
+//    converge). A preconditioner whose setup is singular at sigma is skipped.
+// Each solve reports its GMRES statistics, accumulated in the solver (operator_solves,
+// iterations, worst residual, the preconditioner in use).
 #include <Eigen/Core>
 #include <complex>
 #include <memory>
+#include <optional>
+#include <string>
 
+#include "bladerow/fast/circulant_preconditioner.hpp"
 #include "bladerow/fast/krylov_solver.hpp"
 
 namespace bladerow {
+
+enum class ShiftPreconditioner { Auto, Truncated, Circulant };
+/// "auto", "truncated", "circulant".
+std::string ToString(ShiftPreconditioner p);
+
+/// The coarse waves of the circulant preconditioner by default.
+inline constexpr int kDefaultCoarseWaves = 16;
 
 class MistunedShiftSolver {
  public:
@@ -20,11 +39,15 @@ class MistunedShiftSolver {
   /// tolerance (rounding floor eps cond(Z(sigma)) near an eigenvalue) is accepted down to a
   /// relative residual of 1e-6 (reported by worst_residual()); std::runtime_error beyond.
   Eigen::MatrixXcd solve(const Eigen::Ref<const Eigen::MatrixXcd>& b) const;
-  std::complex<double> shift() const { return factor_.gamma(); }
+
+  std::complex<double> shift() const { return sigma_; }
 
   int operator_solves() const { return stats_->solves; }
+  /// Every GMRES iteration, the Auto trial's included.
   int gmres_iterations() const { return stats_->iterations; }
   double worst_residual() const { return stats_->worst_residual; }
+  /// Truncated or Circulant once decided; Auto before the first solve of an Auto solver.
+  ShiftPreconditioner preconditioner() const { return stats_->chosen; }
 
  private:
   friend class MistunedEigenOperator;
@@ -32,10 +55,17 @@ class MistunedShiftSolver {
     int solves = 0;
     int iterations = 0;
     double worst_residual = 0.0;
+    ShiftPreconditioner chosen = ShiftPreconditioner::Auto;
   };
-  MistunedShiftSolver(std::shared_ptr<const KrylovSolver> solver, KrylovFactor factor);
+  MistunedShiftSolver(std::shared_ptr<const KrylovSolver> solver, std::complex<double> sigma,
+                      ShiftPreconditioner which, int coarse_waves);
+  GmresSummary solve_circulant(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x,
+                               int max_iterations) const;
+  GmresSummary solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const;
   std::shared_ptr<const KrylovSolver> solver_;
-  KrylovFactor factor_;
+  std::complex<double> sigma_;
+  std::shared_ptr<const KrylovFactor> truncated_;
+  std::shared_ptr<const CirculantPreconditioner> circulant_;
   std::shared_ptr<Stats> stats_;
 };
 
@@ -48,8 +78,13 @@ class MistunedEigenOperator {
   /// y = K^{-1}(M + A) x.
   void perform_op(const Eigen::Ref<const Eigen::VectorXcd>& x,
                   Eigen::Ref<Eigen::VectorXcd> y) const;
-  /// Factorises the preconditioner at sigma (SingularSystemError if Z_q(sigma) is singular).
+  /// Sets up the preconditioner at sigma: the truncated one (the LinearOperator concept's
+  /// shift_solver; SingularSystemError if Z_q(sigma) is singular), or the one named (Auto:
+  /// SingularSystemError only when both are singular; Circulant: std::invalid_argument on a
+  /// row whose elastic axes differ).
   MistunedShiftSolver shift_solver(std::complex<double> sigma) const;
+  MistunedShiftSolver shift_solver(std::complex<double> sigma, ShiftPreconditioner which,
+                                   int coarse_waves = kDefaultCoarseWaves) const;
 
   const KrylovSolver& solver() const { return *solver_; }
 

@@ -1,0 +1,182 @@
+#include "bladerow/fast/circulant_preconditioner.hpp"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include "bladerow/operators/singular_system_error.hpp"
+#include "fast/block_kernels.hpp"
+#include "fast/fft_engine.hpp"
+
+namespace bladerow {
+
+using detail::cd;
+
+namespace {
+
+// Smallest singular value of a d x d block stored row-major. d = 2 in closed form: with
+// f = ||T||_F^2 and q = |det T|^2 the squared singular values are (f -+ sqrt(f^2 - 4 q)) / 2,
+// the smaller written as 2 q / (f + sqrt(f^2 - 4 q)) (no cancellation).
+double smallest_singular_value(const cd* t, int d) {
+  if (d == 1) return std::abs(t[0]);
+  if (d == 2) {
+    const double f = std::norm(t[0]) + std::norm(t[1]) + std::norm(t[2]) + std::norm(t[3]);
+    const double q = std::norm(t[0] * t[3] - t[1] * t[2]);
+    const double root = std::sqrt(std::max(0.0, f * f - 4.0 * q));
+    return f + root > 0.0 ? std::sqrt(2.0 * q / (f + root)) : 0.0;
+  }
+  const Eigen::Map<const Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> m(t, d,
+                                                                                               d);
+  return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(d - 1);
+}
+
+[[noreturn]] void singular(const std::string& what, cd sigma) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "singular system: CirculantPreconditioner: " << what << " is singular to working precision"
+     << " at sigma = " << sigma.real() << (sigma.imag() < 0 ? " - " : " + ")
+     << std::abs(sigma.imag()) << "i";
+  throw SingularSystemError(os.str());
+}
+
+}  // namespace
+
+CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd sigma,
+                                                 int coarse_waves)
+    : model_(&model), n_(model.blades()), d_(model.dofs()), sigma_(sigma) {
+  if (!model.common_axis()) {
+    throw std::invalid_argument(
+        "CirculantPreconditioner: needs every blade on one elastic axis (the row's axes differ)");
+  }
+  if (coarse_waves < 0) {
+    throw std::invalid_argument("CirculantPreconditioner: coarse_waves must be >= 0 (got " +
+                                std::to_string(coarse_waves) + ")");
+  }
+  if (!(std::isfinite(sigma.real()) && std::isfinite(sigma.imag()))) {
+    throw std::invalid_argument("CirculantPreconditioner: sigma must be finite");
+  }
+  const int n = n_, d = d_, dd = d * d;
+  const double inv_n = 1.0 / static_cast<double>(n);
+
+  // Means of M_s and K_s, and the deviations D_s(sigma) (row-major blocks).
+  Eigen::MatrixXcd m_bar = Eigen::MatrixXcd::Zero(d, d);
+  Eigen::VectorXcd k_bar = Eigen::VectorXcd::Zero(d);
+  for (int s = 0; s < n; ++s) {
+    m_bar += model.blade(s).mass;
+    k_bar += model.blade(s).stiffness;
+  }
+  m_bar *= inv_n;
+  k_bar *= inv_n;
+  std::vector<cd> dev(static_cast<std::size_t>(n) * dd), dev_waves(dev.size());
+  for (int s = 0; s < n; ++s) {
+    const ImpedanceBlocks& b = model.blade(s);
+    for (int i = 0; i < d; ++i) {
+      for (int j = 0; j < d; ++j) {
+        cd v = b.mass(i, j) - m_bar(i, j);
+        if (i == j) v -= sigma * (b.stiffness(i) - k_bar(i));
+        dev[static_cast<std::size_t>(s) * dd + i * d + j] = v;
+      }
+    }
+  }
+  // D~_m = (1/N) sum_s D_s e^{-i beta_m s}: forward DFT of the d^2 entry sequences.
+  detail::FftEngine(n, dd).forward(dev.data(), dev_waves.data());
+  for (cd& z : dev_waves) z *= inv_n;
+
+  // T_r(sigma) = M_bar + A_r - sigma K_bar (A_r: the aerodynamic symbol, d x d on one axis).
+  const std::vector<cd>& a = model.aero().flat_symbol();
+  std::vector<cd> t(a.size());
+  for (int r = 0; r < n; ++r) {
+    for (int i = 0; i < d; ++i) {
+      for (int j = 0; j < d; ++j) {
+        const std::size_t at = static_cast<std::size_t>(r) * dd + i * d + j;
+        t[at] = a[at] + m_bar(i, j) - (i == j ? sigma * k_bar(i) : cd(0.0));
+      }
+    }
+  }
+
+  // Coarse set: the waves of smallest sigma_min(T_r), ties to the lower r.
+  const int k = std::min(coarse_waves, n);
+  std::vector<double> smin(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r)
+    smin[r] = smallest_singular_value(t.data() + static_cast<std::size_t>(r) * dd, d);
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  const auto nearer = [&](int x, int y) { return smin[x] != smin[y] ? smin[x] < smin[y] : x < y; };
+  std::partial_sort(order.begin(), order.begin() + k, order.end(), nearer);
+  coarse_.assign(order.begin(), order.begin() + k);
+
+  // E_S = [delta T_r + D~_{r - r'}] and its LU.
+  Eigen::MatrixXcd e(static_cast<Eigen::Index>(k) * d, static_cast<Eigen::Index>(k) * d);
+  for (int p = 0; p < k; ++p) {
+    for (int q = 0; q < k; ++q) {
+      const int m = ((coarse_[p] - coarse_[q]) % n + n) % n;
+      for (int i = 0; i < d; ++i) {
+        for (int j = 0; j < d; ++j) {
+          cd v = dev_waves[static_cast<std::size_t>(m) * dd + i * d + j];
+          if (p == q) v += t[static_cast<std::size_t>(coarse_[p]) * dd + i * d + j];
+          e(p * d + i, q * d + j) = v;
+        }
+      }
+    }
+  }
+  if (k > 0) {
+    coarse_lu_.compute(e);
+    const double rcond = coarse_lu_.rcond();
+    if (!(rcond > static_cast<double>(k) * d * std::numeric_limits<double>::epsilon())) {
+      singular("the coarse block E_S (" + std::to_string(k) + " waves)", sigma);
+    }
+  }
+
+  // T_r^{-1} outside S (the S blocks replaced by the identity for the inversion, then zeroed).
+  for (int r : coarse_) {
+    for (int i = 0; i < dd; ++i) t[static_cast<std::size_t>(r) * dd + i] = (i % (d + 1) == 0);
+  }
+  inverse_.resize(t.size());
+  const double rcond = detail::invert_blocks(n, d, t.data(), 0.0, inverse_.data());
+  if (!(rcond > static_cast<double>(n) * d * std::numeric_limits<double>::epsilon())) {
+    singular("the circulant part T_r outside the coarse set", sigma);
+  }
+  for (int r : coarse_) {
+    std::fill_n(inverse_.begin() + static_cast<std::ptrdiff_t>(r) * dd, dd, cd(0.0));
+  }
+  fft_ = std::make_unique<detail::FftEngine>(n, d);
+}
+
+CirculantPreconditioner::~CirculantPreconditioner() = default;
+CirculantPreconditioner::CirculantPreconditioner(CirculantPreconditioner&&) noexcept = default;
+CirculantPreconditioner& CirculantPreconditioner::operator=(CirculantPreconditioner&&) noexcept =
+    default;
+
+void CirculantPreconditioner::apply(const Eigen::Ref<const Eigen::VectorXcd>& v,
+                                    Eigen::Ref<Eigen::VectorXcd> u) const {
+  const Eigen::Index size = static_cast<Eigen::Index>(n_) * d_;
+  if (v.size() != size || u.size() != size) {
+    throw std::invalid_argument("CirculantPreconditioner::apply: vectors of length " +
+                                std::to_string(v.size()) + " and " + std::to_string(u.size()) +
+                                ", expected N d = " + std::to_string(size));
+  }
+  // Contiguous copies: Eigen::Ref may carry an inner stride only for matrices, but be safe.
+  const Eigen::VectorXcd in = v;
+  Eigen::VectorXcd waves(size);
+  fft_->forward(in.data(), waves.data());
+  const int k = static_cast<int>(coarse_.size());
+  Eigen::VectorXcd coarse(static_cast<Eigen::Index>(k) * d_);
+  for (int p = 0; p < k; ++p)
+    coarse.segment(p * d_, d_) = waves.segment(static_cast<Eigen::Index>(coarse_[p]) * d_, d_);
+  detail::multiply_blocks(n_, d_, inverse_.data(), waves.data());  // T_r^{-1}; zero on S
+  if (k > 0) {
+    const Eigen::VectorXcd y = coarse_lu_.solve(coarse);
+    for (int p = 0; p < k; ++p)
+      waves.segment(static_cast<Eigen::Index>(coarse_[p]) * d_, d_) = y.segment(p * d_, d_);
+  }
+  Eigen::VectorXcd out(size);
+  fft_->backward(waves.data(), out.data());
+  u = out / static_cast<double>(n_);
+}
+
+}  // namespace bladerow

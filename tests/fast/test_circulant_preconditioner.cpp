@@ -1,0 +1,218 @@
+// The circulant-plus-coarse-waves preconditioner (circulant_preconditioner.hpp) against the
+// dense impedance Z(sigma) = RowImpedance::to_dense: exact (P = Z^{-1}) when every wave is
+// coarse or the row is tuned, a convergent GMRES preconditioner otherwise, and the least
+// stable eigenvalues with it forced equal to the dense E-matrix solve's.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+
+#include "bladerow/fast/circulant_preconditioner.hpp"
+#include "bladerow/fast/least_stable_eigen.hpp"
+#include "bladerow/fast/mistuned_eigen_operator.hpp"
+#include "bladerow/operators/singular_system_error.hpp"
+#include "bladerow/solvers/eigen_solve.hpp"
+#include "bladerow/solvers/physical_system.hpp"
+#include "fast_cases.hpp"
+
+namespace bladerow {
+namespace {
+
+using fasttest::Case;
+using fasttest::cd;
+using fasttest::Kind;
+
+Eigen::VectorXcd random_vector(Eigen::Index n, std::uint64_t seed) {
+  fasttest::Uniform u(seed);
+  Eigen::VectorXcd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x(i) = u.complex(1.0);
+  return x;
+}
+
+// A shift between the row's eigenvalues: well inside the spectrum's range, off the real axis.
+cd inner_shift(const RowImpedance& model) {
+  return cd(1.05, 0.03) * model.blade(0).mass(0, 0) / model.blade(0).stiffness(0);
+}
+
+class CirculantExact : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CirculantExact, EveryWaveCoarseIsTheExactInverse) {
+  const Case c = GetParam();
+  const BladeRow row = fasttest::make_row(c.n, c.dof, c.kind, c.damped);
+  const AeroTable table = fasttest::decaying_table(c.n, 300 + c.n);
+  const RowImpedance model(row, table);
+  const cd sigma = inner_shift(model);
+  const CirculantPreconditioner p(model, sigma, c.n);
+  EXPECT_EQ(static_cast<int>(p.coarse_set().size()), c.n);
+  const Eigen::VectorXcd b = random_vector(model.size(), 11);
+  Eigen::VectorXcd x(model.size());
+  p.apply(b, x);
+  const Eigen::VectorXcd ref = model.to_dense(sigma).fullPivLu().solve(b);
+  EXPECT_LE((x - ref).norm(), 1e-10 * ref.norm()) << c.name();
+}
+
+TEST_P(CirculantExact, TunedRowWithoutCoarseWavesIsTheExactInverse) {
+  const Case c = GetParam();
+  const BladeRow row = fasttest::make_row(c.n, c.dof, Kind::Tuned, c.damped);
+  const AeroTable table = fasttest::decaying_table(c.n, 400 + c.n);
+  const RowImpedance model(row, table);
+  const cd sigma = inner_shift(model);
+  const CirculantPreconditioner p(model, sigma, 0);
+  const Eigen::VectorXcd b = random_vector(model.size(), 12);
+  Eigen::VectorXcd x(model.size());
+  p.apply(b, x);
+  const Eigen::VectorXcd ref = model.to_dense(sigma).fullPivLu().solve(b);
+  EXPECT_LE((x - ref).norm(), 1e-10 * ref.norm()) << c.name();
+}
+
+// Common-axis kinds only (the preconditioner needs one elastic axis).
+INSTANTIATE_TEST_SUITE_P(Rows, CirculantExact,
+                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Alternating,
+                                                                    Kind::Rogue, Kind::AllFields})),
+                         fasttest::CaseName());
+
+TEST(CirculantPreconditioner, CoarseSetHoldsTheNearestSingularWaves) {
+  const int n = 40;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 5);
+  const RowImpedance model(row, table);
+  const cd sigma = inner_shift(model);
+  const int k = 7;
+  const CirculantPreconditioner p(model, sigma, k);
+  ASSERT_EQ(static_cast<int>(p.coarse_set().size()), k);
+  // sigma_min(T_r) by an SVD, T_r = mean M + A_r - sigma mean K.
+  Eigen::MatrixXcd m_bar = Eigen::MatrixXcd::Zero(2, 2), k_bar = m_bar;
+  for (int s = 0; s < n; ++s) {
+    m_bar += model.blade(s).mass / double(n);
+    k_bar += Eigen::MatrixXcd(model.blade(s).stiffness.asDiagonal()) / double(n);
+  }
+  std::vector<double> smin(n);
+  for (int r = 0; r < n; ++r) {
+    const Eigen::MatrixXcd t = m_bar + model.aero().symbol_block(r) - sigma * k_bar;
+    smin[r] = Eigen::JacobiSVD<Eigen::MatrixXcd>(t).singularValues()(1);
+  }
+  double worst_in = 0.0;
+  for (int i = 0; i < k; ++i) {
+    const int r = p.coarse_set()[i];
+    if (i > 0) {
+      EXPECT_LE(smin[p.coarse_set()[i - 1]], smin[r] * (1 + 1e-12));
+    }
+    worst_in = std::max(worst_in, smin[r]);
+  }
+  for (int r = 0; r < n; ++r) {
+    if (std::find(p.coarse_set().begin(), p.coarse_set().end(), r) != p.coarse_set().end()) {
+      continue;
+    }
+    EXPECT_GE(smin[r], worst_in * (1 - 1e-12)) << "r = " << r;
+  }
+}
+
+TEST(CirculantPreconditioner, PreconditionedShiftSolveMatchesDensePhysical) {
+  for (DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly}) {
+    const int n = 24;
+    const BladeRow row = fasttest::make_row(n, dof, Kind::Random, true);
+    const AeroTable table = fasttest::decaying_table(n, 9);
+    const PhysicalSystem phys = assemble_physical(row, table);
+    const MistunedEigenOperator op(std::make_shared<const KrylovSolver>(row, table));
+    const cd sigma = inner_shift(op.solver().model());
+    const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Circulant, 3);
+    EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Circulant);
+    const Eigen::VectorXcd b = random_vector(op.rows(), 13);
+    const Eigen::VectorXcd z = solver.solve(b);
+    Eigen::MatrixXcd shifted = phys.H;
+    shifted.diagonal().array() -= sigma;
+    EXPECT_LE((shifted * z - b).norm(), 1e-11 * b.norm());
+    EXPECT_GT(solver.gmres_iterations(), 1);  // an approximation, not the exact inverse
+  }
+}
+
+TEST(CirculantPreconditioner, AutoKeepsOneAndSolvesWithIt) {
+  const int n = 16;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 10);
+  const PhysicalSystem phys = assemble_physical(row, table);
+  const MistunedEigenOperator op(std::make_shared<const KrylovSolver>(row, table));
+  const cd sigma = inner_shift(op.solver().model());
+  const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Auto);
+  EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Auto);  // undecided before a solve
+  Eigen::MatrixXcd b(op.rows(), 3);
+  for (int j = 0; j < 3; ++j) b.col(j) = random_vector(op.rows(), 20 + j);
+  const Eigen::MatrixXcd z = solver.solve(b);
+  EXPECT_NE(solver.preconditioner(), ShiftPreconditioner::Auto);
+  Eigen::MatrixXcd shifted = phys.H;
+  shifted.diagonal().array() -= sigma;
+  EXPECT_LE((shifted * z - b).norm(), 1e-11 * b.norm());
+  EXPECT_EQ(solver.operator_solves(), 3);
+}
+
+class CirculantLeastStable : public ::testing::TestWithParam<Case> {};
+
+TEST_P(CirculantLeastStable, ForcedCirculantMatchesTheDenseLeastStableModes) {
+  const Case c = GetParam();
+  const BladeRow row = fasttest::make_row(c.n, c.dof, c.kind, c.damped);
+  const AeroTable table = fasttest::decaying_table(c.n, 500 + c.n, 0.0);
+  LeastStableOptions options;
+  options.preconditioner = ShiftPreconditioner::Circulant;
+  options.coarse_waves = 4;
+  const int n = c.n * dofs_per_blade(c.dof);
+  options.count = std::min(10, std::max(1, n / 3));
+  LeastStableSummary summary;
+  const EigenResult fast = least_stable_eigen(row, table, options, &summary);
+  const EigenResult dense = eigen_e_matrix(row, table);
+  ASSERT_EQ(static_cast<int>(fast.modes.size()), options.count) << summary.BriefReport();
+  if (summary.method == LeastStableMethod::ShiftInvertArnoldi) {
+    EXPECT_EQ(summary.circulant_shifts, summary.shifts) << summary.BriefReport();
+  }
+  const double scale = fasttest::max_abs(fasttest::eigenvalues(dense));
+  double worst_value = 0.0, worst_mu = 0.0;
+  for (int i = 0; i < options.count; ++i) {
+    double nearest = 1e300;
+    for (const auto& m : dense.modes)
+      nearest = std::min(nearest, std::abs(m.gamma - fast.modes[i].gamma));
+    worst_value = std::max(worst_value, nearest / scale);
+    worst_mu = std::max(worst_mu,
+                        std::abs(fast.modes[i].frequency.mu_bar - dense.modes[i].frequency.mu_bar));
+  }
+  EXPECT_LE(worst_value, 1e-10) << summary.BriefReport();
+  EXPECT_LE(worst_mu, 1e-10) << summary.BriefReport();
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, CirculantLeastStable,
+                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Rogue})),
+                         fasttest::CaseName());
+
+TEST(CirculantPreconditioner, BadInput) {
+  const int n = 6;
+  const AeroTable table = fasttest::decaying_table(n, 3);
+  const RowImpedance axes(fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true), table);
+  EXPECT_THROW(CirculantPreconditioner(axes, 1.0, 2), std::invalid_argument);
+  const RowImpedance model(fasttest::make_row(n, DofModel::Coupled, Kind::Random, true), table);
+  EXPECT_THROW(CirculantPreconditioner(model, 1.0, -1), std::invalid_argument);
+  EXPECT_THROW(CirculantPreconditioner(model, cd(std::nan(""), 0.0), 2), std::invalid_argument);
+  LeastStableOptions o;
+  o.coarse_waves = -1;
+  EXPECT_THROW(o.validate(), std::invalid_argument);
+  LeastStableOptions forced;
+  forced.preconditioner = ShiftPreconditioner::Circulant;
+  forced.count = 2;
+  EXPECT_THROW(
+      least_stable_eigen(fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true), table, forced),
+      std::invalid_argument);
+}
+
+TEST(CirculantPreconditioner, SingularAtAnUndampedTunedEigenvalue) {
+  const int n = 8;
+  const BladeRow row = fasttest::make_row(n, DofModel::TorsionOnly, Kind::Tuned, false);
+  const AeroTable table = fasttest::decaying_table(n, 4);
+  const RowImpedance model(row, table);
+  // gamma of wave 3 (d = 1): M + A_3 = gamma K, so T_3(gamma) = 0.
+  const cd gamma = (model.blade(0).mass(0, 0) + model.aero().symbol_block(3)(0, 0)) /
+                   model.blade(0).stiffness(0);
+  EXPECT_THROW(CirculantPreconditioner(model, gamma, 0), SingularSystemError);
+  EXPECT_THROW(CirculantPreconditioner(model, gamma, 2), SingularSystemError);
+  EXPECT_NO_THROW(CirculantPreconditioner(model, gamma + cd(0.0, 1e-3 * std::abs(gamma)), 2));
+}
+
+}  // namespace
+}  // namespace bladerow
