@@ -74,11 +74,19 @@ void BM_SweepKrylov(benchmark::State& state) {
   const std::vector<double> w = ratios(500);
   FastOptions o;
   o.solver = SolverChoice::Krylov;
+  o.krylov.threads = static_cast<int>(state.range(1));
+  std::vector<ForcedResponse> out;
   for (auto _ : state) {
-    std::vector<ForcedResponse> out = fast_sweep(row, t, kWake, w, o);
+    out = fast_sweep(row, t, kWake, w, o);
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["N"] = n;
+  state.counters["threads"] = o.krylov.threads;
+  if (n <= 64) {
+    const std::vector<ForcedResponse> dense =
+        sweep_response(assemble_system(row, t, Formulation::Physical), kWake, w);
+    state.counters["error_vs_dense"] = worst_error(out, dense);
+  }
 }
 
 void BM_SweepDense(benchmark::State& state) {
@@ -98,7 +106,18 @@ void BM_SweepDense(benchmark::State& state) {
 
 BENCHMARK(BM_SweepFast)->Arg(56)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepFast)->Arg(1024)->Iterations(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_SweepKrylov)->Arg(56)->Unit(benchmark::kMillisecond);
+// Second argument: KrylovOptions::threads (the frequencies in that many contiguous chunks).
+BENCHMARK(BM_SweepKrylov)
+    ->Args({56, 1})
+    ->Args({56, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_SweepKrylov)
+    ->Args({1024, 1})
+    ->Args({1024, 2})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_SweepDense)->Args({56, 500})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepDense)->Args({1024, 5})->Iterations(1)->Unit(benchmark::kMillisecond);
 

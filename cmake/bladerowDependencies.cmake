@@ -1,5 +1,5 @@
 # Private link dependencies of the fast solvers (lib/src/fast/): FFTW3, SuiteSparse KLU and
-# ARPACK-NG, as IMPORTED targets bladerow_dep::{fftw3,klu,arpack}. Included by lib/CMakeLists.txt
+# ARPACK-NG, as IMPORTED targets bladerow_dep::{fftw3,klu,arpack}, and Threads::Threads. Included by lib/CMakeLists.txt
 # for the build and by the installed bladerowConfig.cmake, so that a consumer of the STATIC
 # library can resolve the $<LINK_ONLY:...> entries of the exported link interface. None of
 # these headers is reachable from lib/include/bladerow/ (they stay PRIVATE).
@@ -31,5 +31,7 @@ function(_bladerow_import_library target header suffix)
 endfunction()
 
 _bladerow_import_library(bladerow_dep::fftw3 fftw3.h "" fftw3)
+# std::thread (parallel sweeps, krylov_solver.hpp) and FFTW's planner mutex.
+find_package(Threads REQUIRED)
 _bladerow_import_library(bladerow_dep::klu klu.h suitesparse klu btf amd colamd suitesparseconfig)
 _bladerow_import_library(bladerow_dep::arpack arpack.h arpack arpack)

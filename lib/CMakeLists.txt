@@ -12,5 +12,6 @@ target_link_libraries(bladerow PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:bl
 # The fast solvers (src/fast/) use FFTW, SuiteSparse KLU and ARPACK, all PRIVATE
 # (cmake/bladerowDependencies.cmake, also installed for consumers of the static library).
 include(${PROJECT_SOURCE_DIR}/cmake/bladerowDependencies.cmake)
-target_link_libraries(bladerow PRIVATE bladerow_dep::fftw3 bladerow_dep::klu bladerow_dep::arpack)
+target_link_libraries(bladerow PRIVATE bladerow_dep::fftw3 bladerow_dep::klu bladerow_dep::arpack
+                                       Threads::Threads)
 set_target_properties(bladerow PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -70,6 +70,43 @@ TEST(KrylovFast, RealCascadeEveryBladeMistunedN56) {
   }
 }
 
+// A sweep on several threads: every frequency equals the dense E-matrix response (each chunk
+// starts cold, so the iterations may differ from the serial sweep, not the answers), in the
+// order given; an error in a chunk that another thread runs reaches the caller.
+TEST(KrylovFast, ThreadedSweepMatchesDenseInOrder) {
+  const int n = 24;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 77, 0.0);
+  const AeroelasticSystem dense = assemble_system(row, table, Formulation::EMatrix);
+  const WakeExcitation exc{5, cd(0.3, -0.4)};
+  std::vector<double> ratios;
+  for (int i = 0; i < 13; ++i) ratios.push_back(0.9 + 0.017 * i);
+  for (int threads : {1, 2, 3, 20}) {
+    KrylovOptions options;
+    options.gmres.tolerance = 1e-13;
+    options.threads = threads;
+    const KrylovSolver solver(row, table, options);
+    std::vector<KrylovSummary> summaries;
+    const std::vector<ForcedResponse> out = solver.sweep(exc, ratios, &summaries);
+    ASSERT_EQ(out.size(), ratios.size());
+    ASSERT_EQ(summaries.size(), ratios.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < ratios.size(); ++i) {
+      EXPECT_EQ(out[i].omega_ratio, ratios[i]);
+      EXPECT_TRUE(summaries[i].gmres.converged()) << summaries[i].BriefReport();
+      const ForcedResponse e = solve_response(dense, exc, ratios[i]);
+      worst = std::max(worst, fasttest::rel_diff(out[i].blades, e.blades));
+    }
+    EXPECT_LE(worst, 1e-10) << threads << " threads";
+    std::vector<double> bad = ratios;
+    bad.back() = -1.0;  // in the last chunk
+    EXPECT_THROW(solver.sweep(exc, bad), std::invalid_argument) << threads << " threads";
+  }
+  KrylovOptions none;
+  none.threads = 0;
+  EXPECT_THROW(none.validate(), std::invalid_argument);
+}
+
 // The truncated matrix alone: its error (against the dense solution, and as reported by the
 // exact residual) falls as q grows, and vanishes once 2q + 1 >= N.
 TEST(TruncatedApproximation, ErrorFallsWithNeighbours) {

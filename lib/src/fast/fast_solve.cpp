@@ -36,7 +36,8 @@ namespace {
 SolverPlan plan_for(const BladeRow& row, SolveRequest request, int frequencies,
                     const FastOptions& options) {
   options.validate();
-  SolverPlan plan = choose_solver(row, request, frequencies, options.reference);
+  SolverPlan plan =
+      choose_solver(row, request, frequencies, options.reference, options.krylov.threads);
   if (options.solver != SolverChoice::Auto) {
     plan.solver = options.solver;
     plan.reason = "forced";

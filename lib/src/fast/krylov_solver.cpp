@@ -1,8 +1,11 @@
 #include "bladerow/fast/krylov_solver.hpp"
 
+#include <algorithm>
+#include <exception>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <utility>
 
 #include "bladerow/solvers/complex_frequency.hpp"
@@ -15,6 +18,10 @@ void KrylovOptions::validate() const {
   if (neighbours < 0) {
     throw std::invalid_argument("KrylovOptions: neighbours must be >= 0 (got " +
                                 std::to_string(neighbours) + ")");
+  }
+  if (threads < 1) {
+    throw std::invalid_argument("KrylovOptions: threads must be >= 1 (got " +
+                                std::to_string(threads) + ")");
   }
   gmres.validate();
 }
@@ -105,22 +112,53 @@ std::vector<ForcedResponse> KrylovSolver::sweep(const WakeExcitation& excitation
                                                 const std::vector<double>& omega_ratios,
                                                 std::vector<KrylovSummary>* summaries) const {
   const Eigen::VectorXcd f = -model_.wake_force(excitation);
-  std::vector<ForcedResponse> out;
-  out.reserve(omega_ratios.size());
-  if (summaries != nullptr) summaries->clear();
-  Eigen::VectorXcd x;
-  std::unique_ptr<KrylovFactor> lu;
-  for (double w : omega_ratios) {
-    const std::complex<double> gamma = gamma_from_omega_ratio(w);
-    if (lu) {
-      lu->refactor(gamma);
-    } else {
-      lu = std::make_unique<KrylovFactor>(factor(gamma));
+  const std::size_t count = omega_ratios.size();
+  std::vector<ForcedResponse> out(count);
+  std::vector<KrylovSummary> stats(count);
+  // One chunk [begin, end): its own factor, warm starts from the chunk's previous frequency.
+  const auto run = [&](std::size_t begin, std::size_t end) {
+    Eigen::VectorXcd x;
+    std::unique_ptr<KrylovFactor> lu;
+    for (std::size_t i = begin; i < end; ++i) {
+      const std::complex<double> gamma = gamma_from_omega_ratio(omega_ratios[i]);
+      if (lu) {
+        lu->refactor(gamma);
+      } else {
+        lu = std::make_unique<KrylovFactor>(factor(gamma));
+      }
+      stats[i] = lu->solve(f, x);
+      out[i] = make_response(model_, *waves_, omega_ratios[i], x);
     }
-    const KrylovSummary s = lu->solve(f, x);
-    if (summaries != nullptr) summaries->push_back(s);
-    out.push_back(make_response(model_, *waves_, w, x));
+  };
+  const std::size_t chunks = std::min<std::size_t>(static_cast<std::size_t>(options_.threads),
+                                                   std::max<std::size_t>(count, 1));
+  if (chunks <= 1) {
+    run(0, count);
+  } else {
+    // Products, FFTs and KLU solves are safe from several threads with distinct factors and
+    // buffers (block_circulant.hpp, fast/fft_engine.hpp; each KLU factor has its own common).
+    std::vector<std::exception_ptr> errors(chunks);
+    std::vector<std::thread> pool;
+    for (std::size_t c = 1; c < chunks; ++c) {
+      pool.emplace_back([&, c] {
+        try {
+          run(c * count / chunks, (c + 1) * count / chunks);
+        } catch (...) {
+          errors[c] = std::current_exception();
+        }
+      });
+    }
+    try {
+      run(0, count / chunks);
+    } catch (...) {
+      errors[0] = std::current_exception();
+    }
+    for (auto& t : pool) t.join();
+    for (const auto& e : errors) {
+      if (e) std::rethrow_exception(e);
+    }
   }
+  if (summaries != nullptr) *summaries = std::move(stats);
   return out;
 }
 

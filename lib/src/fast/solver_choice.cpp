@@ -77,7 +77,7 @@ int count_mistuned(const BladeRow& row, const BladeProperties& reference) {
 }  // namespace
 
 SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequencies,
-                         const std::optional<BladeProperties>& reference) {
+                         const std::optional<BladeProperties>& reference, int threads) {
   row.validate();
   if (frequencies < 1) {
     throw std::invalid_argument("choose_solver: frequencies must be >= 1");
@@ -109,11 +109,12 @@ SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequenc
     case SolveRequest::Sweep: {
       // Cost model from bench/RESULTS.md (2-core Xeon, one thread; n here is N d): Schur form
       // of H ~1.3e-8 n^3 s once + triangular solve ~1.8e-9 n^2 s per frequency, against GMRES +
-      // KLU refactorisation ~1e-6 N s per frequency. N = 56 coupled: Schur pays from ~550
-      // frequencies on; N = 32 from ~120.
+      // KLU refactorisation ~1e-6 N s per frequency, divided by the sweep's threads (the Schur
+      // path runs on one). N = 56 coupled, one thread: Schur pays from ~550 frequencies on;
+      // N = 32 from ~120.
       const double nd = static_cast<double>(n), f = static_cast<double>(frequencies);
-      if (n <= 512 && frequencies >= 4 &&
-          1.3e-8 * nd * nd * nd + 1.8e-9 * nd * nd * f < 1e-6 * (nd / d) * f) {
+      const double krylov = 1e-6 * (nd / d) * f / std::max(1, threads);
+      if (n <= 512 && frequencies >= 4 && 1.3e-8 * nd * nd * nd + 1.8e-9 * nd * nd * f < krylov) {
         plan.solver = SolverChoice::Schur;
         plan.reason = std::to_string(frequencies) + " frequencies amortise one Schur form";
       } else {

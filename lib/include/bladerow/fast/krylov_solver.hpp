@@ -37,6 +37,10 @@ struct KrylovOptions {
   /// ~20 % less (bench/RESULTS.md); raise it for rows whose influence decays slowly.
   int neighbours = 1;
   GmresOptions gmres;  ///< tolerance on the true relative residual (default 1e-12)
+  /// Threads of a sweep, >= 1: the frequencies are cut into this many contiguous chunks, each
+  /// solved in order by its own thread with its own KLU factor (a chunk's first frequency
+  /// starts GMRES from zero). 1: the calling thread alone. Single solves ignore it.
+  int threads = 1;
   FftPlanning planning = FftPlanning::Estimate;
 
   /// Throws std::invalid_argument naming the field.
@@ -88,7 +92,9 @@ class KrylovSolver {
   ForcedResponse response(const WakeExcitation& excitation, double omega_ratio,
                           KrylovSummary* summary = nullptr) const;
   /// Every ratio; each frequency re-factorises Z_q with the previous pivot order and starts
-  /// GMRES from the previous frequency's solution.
+  /// GMRES from the previous frequency's solution (within a chunk when options().threads > 1;
+  /// the results are in the order of omega_ratios either way). An exception in any chunk is
+  /// rethrown after every thread has finished, and nothing is returned.
   std::vector<ForcedResponse> sweep(const WakeExcitation& excitation,
                                     const std::vector<double>& omega_ratios,
                                     std::vector<KrylovSummary>* summaries = nullptr) const;

@@ -50,8 +50,10 @@ struct SolverPlan {
 };
 
 /// Auto's choice for `request` (`frequencies` points for a sweep). `reference`: the tuned
-/// blade m is counted against (unset: the most common blade).
+/// blade m is counted against (unset: the most common blade). `threads`: those a Krylov sweep
+/// would use (KrylovOptions::threads), which divide its cost in the sweep's cost model.
 SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequencies = 1,
-                         const std::optional<BladeProperties>& reference = std::nullopt);
+                         const std::optional<BladeProperties>& reference = std::nullopt,
+                         int threads = 1);
 
 }  // namespace bladerow
