@@ -8,13 +8,16 @@
 #include <Eigen/SVD>
 #include <algorithm>
 
+#include "bladerow/aero/whitehead.hpp"
 #include "bladerow/fast/circulant_preconditioner.hpp"
 #include "bladerow/fast/least_stable_eigen.hpp"
 #include "bladerow/fast/mistuned_eigen_operator.hpp"
 #include "bladerow/operators/singular_system_error.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/physical_system.hpp"
+#include "bladerow/structure/mistuning.hpp"
 #include "fast_cases.hpp"
+#include "flutter/rotor12_case.hpp"
 
 namespace bladerow {
 namespace {
@@ -181,6 +184,37 @@ TEST_P(CirculantLeastStable, ForcedCirculantMatchesTheDenseLeastStableModes) {
 INSTANTIATE_TEST_SUITE_P(Rows, CirculantLeastStable,
                          ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Rogue})),
                          fasttest::CaseName());
+
+// The physics the preconditioner is for: a Rotor-12-like row (Whitehead's cascade theory at
+// k = 1.2, zeta = 0.002) with every blade mistuned by 1 % on omega_alpha. Its least stable modes
+// are nearly tuned bending waves; Auto must take the circulant preconditioner at the bending
+// shift and return the dense solve's 10 least stable eigenvalues.
+TEST(CirculantPreconditioner, AutoTakesItOnTheBendingBranchOfARotor12LikeRow) {
+  const int n = 96;
+  MistuningSpec spec;
+  spec.kind = MistuningKind::RandomNormal;
+  spec.field = BladeField::OmegaAlpha;
+  spec.level = 0.01;
+  spec.seed = 2024;
+  const BladeRow row = apply_mistuning(
+      make_tuned_row(n, detail::rotor12::blade(0.0, detail::rotor12::kOmegaHRatio, 0.002),
+                     DofModel::Coupled),
+      spec);
+  AeroTable table;
+  table.elastic_axis = 0.0;
+  table.per_r = cascade_coefficients_all(detail::rotor12::geometry(), 1.2, n, 0.0);
+  LeastStableOptions options;
+  options.max_shifts = 1;
+  LeastStableSummary summary;
+  const EigenResult fast = least_stable_eigen(row, table, options, &summary);
+  EXPECT_EQ(summary.circulant_shifts, 1) << summary.BriefReport();
+  const EigenResult dense = eigen_e_matrix(row, table);
+  ASSERT_EQ(fast.modes.size(), 10u) << summary.BriefReport();
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(fast.modes[i].frequency.mu_bar, dense.modes[i].frequency.mu_bar, 1e-12) << i;
+    EXPECT_NEAR(fast.modes[i].frequency.nu_bar, dense.modes[i].frequency.nu_bar, 1e-10) << i;
+  }
+}
 
 TEST(CirculantPreconditioner, BadInput) {
   const int n = 6;

@@ -75,13 +75,36 @@ GmresSummary MistunedShiftSolver::solve_circulant(const Eigen::VectorXcd& kb, Ei
                kb, x, o);
 }
 
-GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const {
-  const int limit = solver_->options().gmres.max_iterations;
-  if (stats_->chosen == ShiftPreconditioner::Circulant) return solve_circulant(kb, x, limit);
-  if (stats_->chosen == ShiftPreconditioner::Truncated) {
-    x.resize(0);
-    return truncated_->solve(kb, x).gmres;
+GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
+                                             Eigen::VectorXcd& x) const {
+  if (which == ShiftPreconditioner::Circulant) {
+    return solve_circulant(kb, x, solver_->options().gmres.max_iterations);
   }
+  x.resize(0);
+  return truncated_->solve(kb, x).gmres;
+}
+
+GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const {
+  if (stats_->chosen != ShiftPreconditioner::Auto) {
+    const GmresSummary s = solve_with(stats_->chosen, kb, x);
+    // A later right-hand side the kept preconditioner cannot solve: the other one, if there
+    // is one, and it is kept from then on when it converges.
+    const ShiftPreconditioner other = stats_->chosen == ShiftPreconditioner::Circulant
+                                          ? ShiftPreconditioner::Truncated
+                                          : ShiftPreconditioner::Circulant;
+    const bool available =
+        other == ShiftPreconditioner::Circulant ? circulant_ != nullptr : truncated_ != nullptr;
+    if (s.converged() || !available) return s;
+    Eigen::VectorXcd y;
+    const GmresSummary t = solve_with(other, kb, y);
+    if (!t.converged()) return s;
+    stats_->iterations += s.iterations;
+    stats_->chosen = other;
+    ++stats_->switches;
+    x = std::move(y);
+    return t;
+  }
+  const int limit = solver_->options().gmres.max_iterations;
   // Auto, first solve: the trial (see the header).
   Eigen::VectorXcd xc;
   const GmresSummary c = solve_circulant(kb, xc, std::min(limit, kCirculantTrialIterations));

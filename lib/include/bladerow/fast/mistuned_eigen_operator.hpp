@@ -12,7 +12,9 @@
 //    iterations, then the truncated one with at most one iteration fewer than the circulant
 //    one needed; the one that converged in fewer iterations is kept for every later solve
 //    (deterministic; the truncated one if the circulant one is unavailable or did not
-//    converge). A preconditioner whose setup is singular at sigma is skipped.
+//    converge). A preconditioner whose setup is singular at sigma is skipped. Should a later
+//    solve fail with the kept one (not converged), the other one is tried and, if it
+//    converges, kept from then on (counted in switches()).
 // Each solve reports its GMRES statistics, accumulated in the solver (operator_solves,
 // iterations, worst residual, the preconditioner in use).
 #include <Eigen/Core>
@@ -48,6 +50,8 @@ class MistunedShiftSolver {
   double worst_residual() const { return stats_->worst_residual; }
   /// Truncated or Circulant once decided; Auto before the first solve of an Auto solver.
   ShiftPreconditioner preconditioner() const { return stats_->chosen; }
+  /// Times a failed solve moved an Auto solver to the other preconditioner.
+  int switches() const { return stats_->switches; }
 
  private:
   friend class MistunedEigenOperator;
@@ -56,11 +60,14 @@ class MistunedShiftSolver {
     int iterations = 0;
     double worst_residual = 0.0;
     ShiftPreconditioner chosen = ShiftPreconditioner::Auto;
+    int switches = 0;
   };
   MistunedShiftSolver(std::shared_ptr<const KrylovSolver> solver, std::complex<double> sigma,
                       ShiftPreconditioner which, int coarse_waves);
   GmresSummary solve_circulant(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x,
                                int max_iterations) const;
+  GmresSummary solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
+                          Eigen::VectorXcd& x) const;
   GmresSummary solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const;
   std::shared_ptr<const KrylovSolver> solver_;
   std::complex<double> sigma_;
