@@ -149,6 +149,35 @@ TEST(CirculantPreconditioner, AutoKeepsOneAndSolvesWithIt) {
   EXPECT_EQ(solver.operator_solves(), 3);
 }
 
+// The fall-back of an Auto solver: a zero first column makes the circulant trial win with no
+// iterations; the second column needs more than the two GMRES iterations allowed with one
+// coarse wave, and the truncated preconditioner (here exact: 2q + 1 >= N) solves it in one,
+// so the solver switches and keeps it.
+TEST(CirculantPreconditioner, AutoSwitchesWhenTheKeptOneFails) {
+  const int n = 12;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 14);
+  KrylovOptions o;
+  o.neighbours = n / 2;
+  o.gmres.max_iterations = 2;
+  o.gmres.tolerance = 1e-12;
+  const MistunedEigenOperator op(std::make_shared<const KrylovSolver>(row, table, o));
+  const cd sigma = inner_shift(op.solver().model());
+  const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Auto, 1);
+  Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(op.rows(), 2);
+  b.col(1) = random_vector(op.rows(), 15);
+  const Eigen::MatrixXcd z = solver.solve(b.leftCols(1));
+  EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Circulant);
+  EXPECT_EQ(z.norm(), 0.0);
+  const Eigen::MatrixXcd y = solver.solve(b.rightCols(1));
+  EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Truncated);
+  EXPECT_EQ(solver.switches(), 1);
+  const PhysicalSystem phys = assemble_physical(row, table);
+  Eigen::MatrixXcd shifted = phys.H;
+  shifted.diagonal().array() -= sigma;
+  EXPECT_LE((shifted * y - b.rightCols(1)).norm(), 1e-11 * b.col(1).norm());
+}
+
 class CirculantLeastStable : public ::testing::TestWithParam<Case> {};
 
 TEST_P(CirculantLeastStable, ForcedCirculantMatchesTheDenseLeastStableModes) {

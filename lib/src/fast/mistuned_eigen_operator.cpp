@@ -12,6 +12,12 @@ namespace {
 // The circulant preconditioner's trial solve of an Auto shift solver stops here: a shift where
 // it needs more is one where the mistuning dominates (mistuned_eigen_operator.hpp).
 constexpr int kCirculantTrialIterations = 50;
+// A solve that stagnates above the GMRES tolerance is accepted down to this relative residual
+// (see solve()).
+constexpr double kAcceptedResidual = 1e-6;
+bool acceptable(const GmresSummary& s) {
+  return s.converged() || s.relative_residual <= kAcceptedResidual;
+}
 }  // namespace
 
 std::string ToString(ShiftPreconditioner p) {
@@ -87,18 +93,21 @@ GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Ei
 GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const {
   if (stats_->chosen != ShiftPreconditioner::Auto) {
     const GmresSummary s = solve_with(stats_->chosen, kb, x);
-    // A later right-hand side the kept preconditioner cannot solve: the other one, if there
-    // is one, and it is kept from then on when it converges.
+    // A later right-hand side the kept preconditioner cannot solve (not even to the accepted
+    // stagnation level): the other one, if there is one, kept from then on if it succeeds.
     const ShiftPreconditioner other = stats_->chosen == ShiftPreconditioner::Circulant
                                           ? ShiftPreconditioner::Truncated
                                           : ShiftPreconditioner::Circulant;
     const bool available =
         other == ShiftPreconditioner::Circulant ? circulant_ != nullptr : truncated_ != nullptr;
-    if (s.converged() || !available) return s;
+    if (acceptable(s) || !available) return s;
     Eigen::VectorXcd y;
     const GmresSummary t = solve_with(other, kb, y);
-    if (!t.converged()) return s;
-    stats_->iterations += s.iterations;
+    if (!acceptable(t)) {
+      stats_->iterations += t.iterations;  // both failed: s is counted by solve()
+      return s;
+    }
+    stats_->iterations += s.iterations;  // the failed attempt's work; t is counted by solve()
     stats_->chosen = other;
     ++stats_->switches;
     x = std::move(y);
@@ -159,8 +168,8 @@ Eigen::MatrixXcd MistunedShiftSolver::solve(const Eigen::Ref<const Eigen::Matrix
     // Near an eigenvalue Z(sigma) is ill-conditioned and the relative residual's rounding
     // floor is about eps cond(Z); a stagnated solve is accepted down to 1e-6 (the Arnoldi
     // relation then holds to that accuracy, recorded in worst_residual; the eigenpairs are
-    // checked on the exact operator).
-    if (!s.converged() && !(s.relative_residual <= 1e-6)) {
+    // checked on the exact operator). kAcceptedResidual = 1e-6.
+    if (!acceptable(s)) {
       throw std::runtime_error("MistunedShiftSolver (" + ToString(stats_->chosen) +
                                " preconditioner): " + s.BriefReport());
     }

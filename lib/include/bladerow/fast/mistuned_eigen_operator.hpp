@@ -13,8 +13,8 @@
 //    one needed; the one that converged in fewer iterations is kept for every later solve
 //    (deterministic; the truncated one if the circulant one is unavailable or did not
 //    converge). A preconditioner whose setup is singular at sigma is skipped. Should a later
-//    solve fail with the kept one (not converged), the other one is tried and, if it
-//    converges, kept from then on (counted in switches()).
+//    solve fail with the kept one (above the accepted stagnation residual, solve() below),
+//    the other one is tried and, if it succeeds, kept from then on (counted in switches()).
 // Each solve reports its GMRES statistics, accumulated in the solver (operator_solves,
 // iterations, worst residual, the preconditioner in use).
 #include <Eigen/Core>
