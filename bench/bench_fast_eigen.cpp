@@ -47,6 +47,38 @@ void BM_LeastStableFast(benchmark::State& state) {
   }
 }
 
+// The same row with the elastic axes mistuned too (a: sigma = 0.01 semichords, absolute,
+// seed 7): the aerodynamics become L C R with per-blade axis maps (row_impedance.hpp).
+// Second argument: 0 = Auto, 1 = the truncated KLU preconditioner forced. One shift.
+void BM_LeastStableAxes(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  MistuningSpec axis;
+  axis.kind = MistuningKind::RandomNormal;
+  axis.field = BladeField::ElasticAxis;
+  axis.scale = MistuningScale::Absolute;
+  axis.level = 0.01;
+  axis.seed = 7;
+  const BladeRow row = apply_mistuning(random_row(n), axis);
+  const AeroTable& t = table(n);
+  LeastStableOptions options;
+  options.max_shifts = 1;
+  options.preconditioner =
+      state.range(1) == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
+  LeastStableSummary s;
+  EigenResult out;
+  for (auto _ : state) {
+    out = least_stable_eigen(row, t, options, &s);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+  state.counters["circulant_shifts"] = s.circulant_shifts;
+  state.counters["solves"] = s.operator_solves;
+  state.counters["gmres_iterations"] = s.gmres_iterations;
+  state.counters["max_residual"] = s.max_residual;
+  state.counters["found"] = s.found;
+  state.counters["mu_bar_1"] = out.modes.empty() ? 0.0 : out.modes.front().frequency.mu_bar;
+}
+
 void BM_DenseEigen(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const BladeRow row = random_row(n);
@@ -112,6 +144,14 @@ BENCHMARK(BM_LeastStableFast)
     ->Args({32768, 1, 0})
     ->Args({65536, 2, 0})
     ->Args({65536, 1, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeastStableAxes)
+    ->Args({1024, 0})
+    ->Args({1024, 1})
+    ->Args({4096, 0})
+    ->Args({4096, 1})
+    ->Args({16384, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);

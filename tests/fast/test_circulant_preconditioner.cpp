@@ -1,7 +1,8 @@
 // The circulant-plus-coarse-waves preconditioner (circulant_preconditioner.hpp) against the
 // dense impedance Z(sigma) = RowImpedance::to_dense: exact (P = Z^{-1}) when every wave is
-// coarse or the row is tuned, a convergent GMRES preconditioner otherwise, and the least
-// stable eigenvalues with it forced equal to the dense E-matrix solve's.
+// coarse or the row is tuned (mistuned elastic axes included), a convergent GMRES
+// preconditioner otherwise, and the least stable eigenvalues with it forced equal to the
+// dense E-matrix solve's.
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -25,6 +26,13 @@ namespace {
 using fasttest::Case;
 using fasttest::cd;
 using fasttest::Kind;
+
+bool row_has_common_axis(const BladeRow& row) {
+  for (const auto& b : row.blades) {
+    if (b.a != row.blades.front().a) return false;
+  }
+  return true;
+}
 
 Eigen::VectorXcd random_vector(Eigen::Index n, std::uint64_t seed) {
   fasttest::Uniform u(seed);
@@ -69,10 +77,11 @@ TEST_P(CirculantExact, TunedRowWithoutCoarseWavesIsTheExactInverse) {
   EXPECT_LE((x - ref).norm(), 1e-10 * ref.norm()) << c.name();
 }
 
-// Common-axis kinds only (the preconditioner needs one elastic axis).
+// Axes: every field and the elastic axis mistuned (the L C R coupling terms of E_S).
 INSTANTIATE_TEST_SUITE_P(Rows, CirculantExact,
-                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Alternating,
-                                                                    Kind::Rogue, Kind::AllFields})),
+                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Axes, Kind::Random,
+                                                                    Kind::Alternating, Kind::Rogue,
+                                                                    Kind::AllFields})),
                          fasttest::CaseName());
 
 TEST(CirculantPreconditioner, CoarseSetHoldsTheNearestSingularWaves) {
@@ -112,9 +121,11 @@ TEST(CirculantPreconditioner, CoarseSetHoldsTheNearestSingularWaves) {
 }
 
 TEST(CirculantPreconditioner, PreconditionedShiftSolveMatchesDensePhysical) {
-  for (DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly}) {
+  for (const auto& [dof, kind] :
+       {std::pair{DofModel::Coupled, Kind::Random}, std::pair{DofModel::TorsionOnly, Kind::Random},
+        std::pair{DofModel::Coupled, Kind::Axes}}) {
     const int n = 24;
-    const BladeRow row = fasttest::make_row(n, dof, Kind::Random, true);
+    const BladeRow row = fasttest::make_row(n, dof, kind, true);
     const AeroTable table = fasttest::decaying_table(n, 9);
     const PhysicalSystem phys = assemble_physical(row, table);
     const MistunedEigenOperator op(std::make_shared<const KrylovSolver>(row, table));
@@ -180,7 +191,12 @@ TEST(CirculantPreconditioner, AutoSwitchesWhenTheKeptOneFails) {
 
 class CirculantLeastStable : public ::testing::TestWithParam<Case> {};
 
-TEST_P(CirculantLeastStable, ForcedCirculantMatchesTheDenseLeastStableModes) {
+// The circulant preconditioner forced against (a) the truncated one forced: the same shifts,
+// so the same eigenvalues to the inner tolerance, for every kind; (b) the dense E-matrix
+// solve's least stable list on rows with one elastic axis (with mistuned axes the shift
+// search has no Bauer-Fike bound and may miss a less stable eigenvalue outside its discs,
+// whatever the preconditioner: least_stable_eigen.hpp).
+TEST_P(CirculantLeastStable, ForcedCirculantMatchesTruncatedAndTheDenseLeastStableModes) {
   const Case c = GetParam();
   const BladeRow row = fasttest::make_row(c.n, c.dof, c.kind, c.damped);
   const AeroTable table = fasttest::decaying_table(c.n, 500 + c.n, 0.0);
@@ -189,29 +205,40 @@ TEST_P(CirculantLeastStable, ForcedCirculantMatchesTheDenseLeastStableModes) {
   options.coarse_waves = 4;
   const int n = c.n * dofs_per_blade(c.dof);
   options.count = std::min(10, std::max(1, n / 3));
-  LeastStableSummary summary;
+  LeastStableSummary summary, truncated_summary;
   const EigenResult fast = least_stable_eigen(row, table, options, &summary);
+  LeastStableOptions truncated_options = options;
+  truncated_options.preconditioner = ShiftPreconditioner::Truncated;
+  const EigenResult truncated =
+      least_stable_eigen(row, table, truncated_options, &truncated_summary);
   const EigenResult dense = eigen_e_matrix(row, table);
   ASSERT_EQ(static_cast<int>(fast.modes.size()), options.count) << summary.BriefReport();
+  ASSERT_EQ(truncated.modes.size(), fast.modes.size()) << truncated_summary.BriefReport();
   if (summary.method == LeastStableMethod::ShiftInvertArnoldi) {
     EXPECT_EQ(summary.circulant_shifts, summary.shifts) << summary.BriefReport();
+    EXPECT_EQ(truncated_summary.circulant_shifts, 0) << truncated_summary.BriefReport();
   }
   const double scale = fasttest::max_abs(fasttest::eigenvalues(dense));
-  double worst_value = 0.0, worst_mu = 0.0;
+  double worst_value = 0.0, worst_pair = 0.0, worst_mu = 0.0;
   for (int i = 0; i < options.count; ++i) {
     double nearest = 1e300;
     for (const auto& m : dense.modes)
       nearest = std::min(nearest, std::abs(m.gamma - fast.modes[i].gamma));
     worst_value = std::max(worst_value, nearest / scale);
+    worst_pair = std::max(worst_pair, std::abs(fast.modes[i].gamma - truncated.modes[i].gamma));
     worst_mu = std::max(worst_mu,
                         std::abs(fast.modes[i].frequency.mu_bar - dense.modes[i].frequency.mu_bar));
   }
-  EXPECT_LE(worst_value, 1e-10) << summary.BriefReport();
-  EXPECT_LE(worst_mu, 1e-10) << summary.BriefReport();
+  EXPECT_LE(worst_value, 1e-10) << summary.BriefReport();  // each one a dense eigenvalue
+  EXPECT_LE(worst_pair / scale, 1e-10) << summary.BriefReport();
+  if (row_has_common_axis(row)) {
+    EXPECT_LE(worst_mu, 1e-10) << summary.BriefReport();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Rows, CirculantLeastStable,
-                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Random, Kind::Rogue})),
+                         ::testing::ValuesIn(fasttest::case_matrix({Kind::Axes, Kind::Random,
+                                                                    Kind::Rogue})),
                          fasttest::CaseName());
 
 // The physics the preconditioner is for: a Rotor-12-like row (Whitehead's cascade theory at
@@ -248,20 +275,15 @@ TEST(CirculantPreconditioner, AutoTakesItOnTheBendingBranchOfARotor12LikeRow) {
 TEST(CirculantPreconditioner, BadInput) {
   const int n = 6;
   const AeroTable table = fasttest::decaying_table(n, 3);
-  const RowImpedance axes(fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true), table);
-  EXPECT_THROW(CirculantPreconditioner(axes, 1.0, 2), std::invalid_argument);
   const RowImpedance model(fasttest::make_row(n, DofModel::Coupled, Kind::Random, true), table);
   EXPECT_THROW(CirculantPreconditioner(model, 1.0, -1), std::invalid_argument);
   EXPECT_THROW(CirculantPreconditioner(model, cd(std::nan(""), 0.0), 2), std::invalid_argument);
+  const CirculantPreconditioner p(model, 1.0, 2);
+  Eigen::VectorXcd short_v(5), out(5);
+  EXPECT_THROW(p.apply(short_v, out), std::invalid_argument);
   LeastStableOptions o;
   o.coarse_waves = -1;
   EXPECT_THROW(o.validate(), std::invalid_argument);
-  LeastStableOptions forced;
-  forced.preconditioner = ShiftPreconditioner::Circulant;
-  forced.count = 2;
-  EXPECT_THROW(
-      least_stable_eigen(fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true), table, forced),
-      std::invalid_argument);
 }
 
 TEST(CirculantPreconditioner, SingularAtAnUndampedTunedEigenvalue) {

@@ -46,13 +46,30 @@ double smallest_singular_value(const cd* t, int d) {
 
 }  // namespace
 
+namespace {
+
+using RowMajor = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// (1/N) sum_s B_s e^{-i beta_m s} for every m: the forward DFT of the rows x cols entry
+// sequences of the blocks B_s (row-major flat, block s at s rows cols).
+std::vector<cd> block_dft(int n, int rows, int cols, const std::vector<cd>& blocks) {
+  std::vector<cd> out(blocks.size());
+  detail::FftEngine(n, rows * cols).forward(blocks.data(), out.data());
+  const double inv_n = 1.0 / static_cast<double>(n);
+  for (cd& z : out) z *= inv_n;
+  return out;
+}
+
+Eigen::Map<const RowMajor> block(const std::vector<cd>& flat, int m, int rows, int cols) {
+  return Eigen::Map<const RowMajor>(flat.data() + static_cast<std::size_t>(m) * rows * cols, rows,
+                                    cols);
+}
+
+}  // namespace
+
 CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd sigma,
                                                  int coarse_waves)
     : model_(&model), n_(model.blades()), d_(model.dofs()), sigma_(sigma) {
-  if (!model.common_axis()) {
-    throw std::invalid_argument(
-        "CirculantPreconditioner: needs every blade on one elastic axis (the row's axes differ)");
-  }
   if (coarse_waves < 0) {
     throw std::invalid_argument("CirculantPreconditioner: coarse_waves must be >= 0 (got " +
                                 std::to_string(coarse_waves) + ")");
@@ -60,19 +77,38 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
   if (!(std::isfinite(sigma.real()) && std::isfinite(sigma.imag()))) {
     throw std::invalid_argument("CirculantPreconditioner: sigma must be finite");
   }
-  const int n = n_, d = d_, dd = d * d;
+  const int n = n_, d = d_, dd = d * d, da = model.aero().block_size();
+  const bool axes = !model.common_axis();
   const double inv_n = 1.0 / static_cast<double>(n);
+  const auto wrap = [n](int m) { return ((m % n) + n) % n; };
 
-  // Means of M_s and K_s, and the deviations D_s(sigma) (row-major blocks).
+  // Means of M_s, K_s (and of the axis maps L_s, R_s), and the deviations.
   Eigen::MatrixXcd m_bar = Eigen::MatrixXcd::Zero(d, d);
   Eigen::VectorXcd k_bar = Eigen::VectorXcd::Zero(d);
+  Eigen::MatrixXcd l_bar = Eigen::MatrixXcd::Zero(d, da), r_bar = Eigen::MatrixXcd::Zero(da, d);
   for (int s = 0; s < n; ++s) {
     m_bar += model.blade(s).mass;
     k_bar += model.blade(s).stiffness;
+    if (axes) {
+      l_bar += model.load_map(s);
+      r_bar += model.motion_map(s);
+    }
   }
   m_bar *= inv_n;
   k_bar *= inv_n;
-  std::vector<cd> dev(static_cast<std::size_t>(n) * dd), dev_waves(dev.size());
+  if (axes) {
+    l_bar *= inv_n;
+    r_bar *= inv_n;
+  } else {
+    l_bar.setIdentity();
+    r_bar.setIdentity();
+  }
+  std::vector<cd> dev(static_cast<std::size_t>(n) * dd);
+  std::vector<cd> dev_l, dev_r;  // L_s - L_bar (d x da), R_s - R_bar (da x d): axes only
+  if (axes) {
+    dev_l.resize(static_cast<std::size_t>(n) * d * da);
+    dev_r.resize(dev_l.size());
+  }
   for (int s = 0; s < n; ++s) {
     const ImpedanceBlocks& b = model.blade(s);
     for (int i = 0; i < d; ++i) {
@@ -82,20 +118,30 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
         dev[static_cast<std::size_t>(s) * dd + i * d + j] = v;
       }
     }
-  }
-  // D~_m = (1/N) sum_s D_s e^{-i beta_m s}: forward DFT of the d^2 entry sequences.
-  detail::FftEngine(n, dd).forward(dev.data(), dev_waves.data());
-  for (cd& z : dev_waves) z *= inv_n;
-
-  // T_r(sigma) = M_bar + A_r - sigma K_bar (A_r: the aerodynamic symbol, d x d on one axis).
-  const std::vector<cd>& a = model.aero().flat_symbol();
-  std::vector<cd> t(a.size());
-  for (int r = 0; r < n; ++r) {
-    for (int i = 0; i < d; ++i) {
-      for (int j = 0; j < d; ++j) {
-        const std::size_t at = static_cast<std::size_t>(r) * dd + i * d + j;
-        t[at] = a[at] + m_bar(i, j) - (i == j ? sigma * k_bar(i) : cd(0.0));
+    if (axes) {
+      const Eigen::MatrixXcd l = model.load_map(s) - l_bar, r = model.motion_map(s) - r_bar;
+      for (int i = 0; i < d; ++i) {
+        for (int j = 0; j < da; ++j) {
+          dev_l[static_cast<std::size_t>(s) * d * da + i * da + j] = l(i, j);
+          dev_r[static_cast<std::size_t>(s) * d * da + j * d + i] = r(j, i);
+        }
       }
+    }
+  }
+  // D~_m, dL~_m, dR~_m: (1/N) sum_s (.)_s e^{-i beta_m s}.
+  const std::vector<cd> dev_waves = block_dft(n, d, d, dev);
+  const std::vector<cd> dl_waves = axes ? block_dft(n, d, da, dev_l) : std::vector<cd>();
+  const std::vector<cd> dr_waves = axes ? block_dft(n, da, d, dev_r) : std::vector<cd>();
+
+  // T_r(sigma) = M_bar + L_bar A_r R_bar - sigma K_bar (A_r: C's da x da symbol).
+  const std::vector<cd>& a = model.aero().flat_symbol();
+  std::vector<cd> t(static_cast<std::size_t>(n) * dd);
+  for (int r = 0; r < n; ++r) {
+    Eigen::MatrixXcd tr = axes ? Eigen::MatrixXcd(m_bar + l_bar * block(a, r, da, da) * r_bar)
+                               : Eigen::MatrixXcd(m_bar + block(a, r, da, da));
+    tr.diagonal() -= sigma * k_bar;
+    for (int i = 0; i < d; ++i) {
+      for (int j = 0; j < d; ++j) t[static_cast<std::size_t>(r) * dd + i * d + j] = tr(i, j);
     }
   }
 
@@ -110,18 +156,33 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
   std::partial_sort(order.begin(), order.begin() + k, order.end(), nearer);
   coarse_.assign(order.begin(), order.begin() + k);
 
-  // E_S = [delta T_r + D~_{r - r'}] and its LU.
+  // E_S: block (p, q) = delta T_r + D~_{r - r'} (+ with mistuned axes: L_bar A_r dR~_{r - r'}
+  // + dL~_{r - r'} A_r' R_bar + sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}), r = S_p, r' = S_q.
   Eigen::MatrixXcd e(static_cast<Eigen::Index>(k) * d, static_cast<Eigen::Index>(k) * d);
   for (int p = 0; p < k; ++p) {
     for (int q = 0; q < k; ++q) {
-      const int m = ((coarse_[p] - coarse_[q]) % n + n) % n;
-      for (int i = 0; i < d; ++i) {
-        for (int j = 0; j < d; ++j) {
-          cd v = dev_waves[static_cast<std::size_t>(m) * dd + i * d + j];
-          if (p == q) v += t[static_cast<std::size_t>(coarse_[p]) * dd + i * d + j];
-          e(p * d + i, q * d + j) = v;
+      const int r = coarse_[p], rq = coarse_[q], m = wrap(r - rq);
+      Eigen::MatrixXcd blk = block(dev_waves, m, d, d);
+      if (p == q) blk += block(t, r, d, d);
+      if (axes) {
+        blk += l_bar * block(a, r, da, da) * block(dr_waves, m, da, d);
+        blk += block(dl_waves, m, d, da) * block(a, rq, da, da) * r_bar;
+        // sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}: O(N d^2 da^2) per block, no allocation.
+        for (int r2 = 0; r2 < n; ++r2) {
+          const cd* l = dl_waves.data() + static_cast<std::size_t>(wrap(r - r2)) * d * da;
+          const cd* c = a.data() + static_cast<std::size_t>(r2) * da * da;
+          const cd* rr = dr_waves.data() + static_cast<std::size_t>(wrap(r2 - rq)) * da * d;
+          for (int u = 0; u < da; ++u) {
+            for (int v = 0; v < da; ++v) {
+              for (int i = 0; i < d; ++i) {
+                const cd lc = l[i * da + u] * c[u * da + v];
+                for (int j = 0; j < d; ++j) blk(i, j) += lc * rr[v * d + j];
+              }
+            }
+          }
         }
       }
+      e.block(p * d, q * d, d, d) = blk;
     }
   }
   if (k > 0) {

@@ -181,11 +181,6 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   auto solver = std::make_shared<const KrylovSolver>(row, table, options.krylov);
   const RowImpedance& model = solver->model();
   const int n = static_cast<int>(model.size());
-  if (options.preconditioner == ShiftPreconditioner::Circulant && !model.common_axis()) {
-    throw std::invalid_argument(
-        "LeastStableOptions: preconditioner = circulant needs every blade on one elastic axis "
-        "(the row's axes differ; use auto or truncated)");
-  }
   if (options.count > n) {
     throw std::invalid_argument("least_stable_eigen: count = " + std::to_string(options.count) +
                                 " exceeds the N d = " + std::to_string(n) + " eigenvalues");

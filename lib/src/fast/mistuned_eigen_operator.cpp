@@ -48,13 +48,10 @@ MistunedShiftSolver::MistunedShiftSolver(std::shared_ptr<const KrylovSolver> sol
     return;
   }
   // Auto: whichever can be set up; both singular is an error.
-  std::string why;
-  if (model.common_axis()) {
-    try {
-      circulant_ = std::make_shared<const CirculantPreconditioner>(model, sigma, coarse_waves);
-    } catch (const SingularSystemError& e) {
-      why = e.what();
-    }
+  try {
+    circulant_ = std::make_shared<const CirculantPreconditioner>(model, sigma, coarse_waves);
+  } catch (const SingularSystemError&) {
+    circulant_.reset();
   }
   try {
     truncated_ = std::make_shared<const KrylovFactor>(solver_->factor(sigma));

@@ -1,7 +1,7 @@
 #pragma once
-// A preconditioner for Z(sigma) (row_impedance.hpp) of a row on one elastic axis, built in
-// travelling waves: the exact aerodynamic coupling, the mean structure, and the mistuning
-// coupling kept exactly among a few "coarse" waves.
+// A preconditioner for Z(sigma) (row_impedance.hpp), built in travelling waves: the exact
+// aerodynamic coupling, the mean structure, and the mistuning coupling kept exactly among a
+// few "coarse" waves.
 //
 // Waves: x^_r = sum_s x_s e^{-i beta_r s} (unscaled forward DFT, beta_r = 2 pi r / N). With
 // M_bar, K_bar the averages over the blades of M_s, K_s and the deviations
@@ -18,6 +18,14 @@
 //   E_S = [delta_{r r'} T_r + D~_{r - r'}]_{r, r' in S}   (|S| d x |S| d, dense LU).
 // Cost: setup O(N log N + N d^3 + (|S| d)^3), each application two FFTs of d sequences and
 // O(N d^2 + (|S| d)^2). With S = every wave, P = Z(sigma)^{-1} exactly.
+//
+// Mistuned elastic axes (A_phys = L C R, L_s and R_s the per-blade axis maps of
+// row_impedance.hpp, C with the 2 x 2 symbol A_r): with L_bar, R_bar the blades' means and
+// dL~_m, dR~_m the DFTs of L_s - L_bar, R_s - R_bar as above, the wave form is still exact,
+//   T_r = M_bar + L_bar A_r R_bar - sigma K_bar,
+//   coupling (r, r') = D~_{r-r'} + L_bar A_r dR~_{r-r'} + dL~_{r-r'} A_r' R_bar
+//                      + sum_r'' dL~_{r-r''} A_r'' dR~_{r''-r'},
+// and E_S holds all of it (the last sum costs O(|S|^2 N) in the setup, axes only).
 //
 // When it is the right one: near eigenvalues of a branch that the mistuning hardly moves (e.g.
 // the bending waves of a row mistuned in omega_alpha), Z(sigma) is nearly singular in a few
@@ -44,7 +52,7 @@ class FftEngine;
 
 class CirculantPreconditioner {
  public:
-  /// Needs model.common_axis() and 0 <= coarse_waves (at most N are used); std::invalid_argument
+  /// Needs 0 <= coarse_waves (at most N are used) and a finite sigma; std::invalid_argument
   /// otherwise. SingularSystemError when E_S or some T_r outside S is singular to working
   /// precision at sigma. `model` must outlive the preconditioner.
   CirculantPreconditioner(const RowImpedance& model, std::complex<double> sigma, int coarse_waves);

@@ -63,7 +63,7 @@ struct LeastStableOptions {
   int max_shifts = 2;        ///< shift-invert runs at most (see "Shifts" above), >= 1
   std::optional<std::complex<double>> shift;  ///< unset: chosen from the tuned eigenvalues
   KrylovOptions krylov = eigen_krylov_defaults();
-  /// Of the shift solves (mistuned_eigen_operator.hpp); Circulant needs one elastic axis.
+  /// Of the shift solves (mistuned_eigen_operator.hpp).
   ShiftPreconditioner preconditioner = ShiftPreconditioner::Auto;
   int coarse_waves = kDefaultCoarseWaves;  ///< of the circulant preconditioner, >= 0
 

@@ -7,7 +7,7 @@
 //  * Truncated: the KLU factors of Z_q(sigma), q neighbours of aerodynamic coupling plus the
 //    exact mistuning (krylov_solver.hpp, truncated_impedance.hpp);
 //  * Circulant: the exact aerodynamics with the mean structure, plus the mistuning coupling
-//    among the coarse waves nearest singular (circulant_preconditioner.hpp; one axis only);
+//    among the coarse waves nearest singular (circulant_preconditioner.hpp);
 //  * Auto: on the first solve both are tried, the circulant one first with at most 50
 //    iterations, then the truncated one with at most one iteration fewer than the circulant
 //    one needed; the one that converged in fewer iterations is kept for every later solve
@@ -87,8 +87,7 @@ class MistunedEigenOperator {
                   Eigen::Ref<Eigen::VectorXcd> y) const;
   /// Sets up the preconditioner at sigma: the truncated one (the LinearOperator concept's
   /// shift_solver; SingularSystemError if Z_q(sigma) is singular), or the one named (Auto:
-  /// SingularSystemError only when both are singular; Circulant: std::invalid_argument on a
-  /// row whose elastic axes differ).
+  /// SingularSystemError only when both are singular).
   MistunedShiftSolver shift_solver(std::complex<double> sigma) const;
   MistunedShiftSolver shift_solver(std::complex<double> sigma, ShiftPreconditioner which,
                                    int coarse_waves = kDefaultCoarseWaves) const;
