@@ -14,21 +14,17 @@
 namespace bladerow::benchfast {
 namespace {
 
-void BM_LeastStableFast(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const BladeRow row = random_row(n);
-  const AeroTable& t = table(n);
-  LeastStableOptions options;
-  options.max_shifts = static_cast<int>(state.range(1));
-  options.preconditioner =
-      state.range(2) == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
+// Times least_stable_eigen on `row` and records the summary's counters.
+EigenResult time_least_stable(benchmark::State& state, const BladeRow& row,
+                              const LeastStableOptions& options) {
+  const AeroTable& t = table(row.size());
   LeastStableSummary s;
   EigenResult out;
   for (auto _ : state) {
     out = least_stable_eigen(row, t, options, &s);
     benchmark::DoNotOptimize(out.modes.data());
   }
-  state.counters["N"] = n;
+  state.counters["N"] = row.size();
   state.counters["shifts"] = s.shifts;
   state.counters["circulant_shifts"] = s.circulant_shifts;
   state.counters["solves"] = s.operator_solves;
@@ -36,8 +32,22 @@ void BM_LeastStableFast(benchmark::State& state) {
   state.counters["max_residual"] = s.max_residual;
   state.counters["certified"] = s.certified ? 1 : 0;
   state.counters["found"] = s.found;
+  return out;
+}
+
+ShiftPreconditioner preconditioner_arg(std::int64_t arg) {
+  return arg == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
+}
+
+void BM_LeastStableFast(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = random_row(n);
+  LeastStableOptions options;
+  options.max_shifts = static_cast<int>(state.range(1));
+  options.preconditioner = preconditioner_arg(state.range(2));
+  const EigenResult out = time_least_stable(state, row, options);
   if (n <= 256) {  // the returned mu_bar list against the dense list's head
-    const EigenResult dense = eigen_physical(row, t);
+    const EigenResult dense = eigen_physical(row, table(n));
     double worst = 0.0;
     for (std::size_t i = 0; i < out.modes.size(); ++i) {
       worst = std::max(worst,
@@ -58,24 +68,10 @@ void BM_LeastStableAxes(benchmark::State& state) {
   axis.scale = MistuningScale::Absolute;
   axis.level = 0.01;
   axis.seed = 7;
-  const BladeRow row = apply_mistuning(random_row(n), axis);
-  const AeroTable& t = table(n);
   LeastStableOptions options;
   options.max_shifts = 1;
-  options.preconditioner =
-      state.range(1) == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
-  LeastStableSummary s;
-  EigenResult out;
-  for (auto _ : state) {
-    out = least_stable_eigen(row, t, options, &s);
-    benchmark::DoNotOptimize(out.modes.data());
-  }
-  state.counters["N"] = n;
-  state.counters["circulant_shifts"] = s.circulant_shifts;
-  state.counters["solves"] = s.operator_solves;
-  state.counters["gmres_iterations"] = s.gmres_iterations;
-  state.counters["max_residual"] = s.max_residual;
-  state.counters["found"] = s.found;
+  options.preconditioner = preconditioner_arg(state.range(1));
+  const EigenResult out = time_least_stable(state, apply_mistuning(random_row(n), axis), options);
   state.counters["mu_bar_1"] = out.modes.empty() ? 0.0 : out.modes.front().frequency.mu_bar;
 }
 

@@ -37,6 +37,14 @@ class Uniform {
 /// A synthetic table whose influence blocks c_m decay like 0.5^|m| (circular distance), so
 /// the aerodynamic coupling is dense but dominated by near neighbours, as for a real cascade;
 /// the self block has positive aerodynamic damping. A_r is obtained by the DFT of the c_m.
+/// n values, real and imaginary parts uniform in [-1, 1].
+inline Eigen::VectorXcd random_vector(Eigen::Index n, std::uint64_t seed) {
+  Uniform u(seed);
+  Eigen::VectorXcd x(n);
+  for (Eigen::Index i = 0; i < n; ++i) x(i) = u.complex(1.0);
+  return x;
+}
+
 inline AeroTable decaying_table(int n, std::uint64_t seed, double axis = 0.0) {
   Uniform u(seed);
   std::vector<Eigen::Matrix2cd> c(static_cast<std::size_t>(n), Eigen::Matrix2cd::Zero());

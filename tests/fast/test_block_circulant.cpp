@@ -33,13 +33,6 @@ std::vector<Eigen::MatrixXcd> random_symbol(int n, int d, std::uint64_t seed) {
   return s;
 }
 
-Eigen::VectorXcd random_vector(Eigen::Index n, std::uint64_t seed) {
-  fasttest::Uniform u(seed);
-  Eigen::VectorXcd x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x(i) = u.complex(1.0);
-  return x;
-}
-
 class BlockCirculantSizes : public ::testing::TestWithParam<std::tuple<int, int>> {};
 
 TEST_P(BlockCirculantSizes, ApplySolveColumnsMatchDense) {
@@ -50,7 +43,7 @@ TEST_P(BlockCirculantSizes, ApplySolveColumnsMatchDense) {
   ASSERT_EQ(c.rows(), n * d);
   EXPECT_LE((c.to_dense() - dense).norm(), 1e-13 * dense.norm());
 
-  const Eigen::VectorXcd x = random_vector(n * d, 5);
+  const Eigen::VectorXcd x = fasttest::random_vector(n * d, 5);
   EXPECT_LE((c.apply(x) - dense * x).norm(), 1e-13 * (dense * x).norm());
 
   const cd sigma(0.3, -0.2);
@@ -96,7 +89,7 @@ TEST(BlockCirculant, BadSymbolIsRejected) {
 
 TEST(BlockCirculant, MeasuredPlansGiveTheSameProduct) {
   const std::vector<Eigen::MatrixXcd> symbol = random_symbol(64, 2, 3);
-  const Eigen::VectorXcd x = random_vector(128, 9);
+  const Eigen::VectorXcd x = fasttest::random_vector(128, 9);
   const Eigen::VectorXcd a = BlockCirculant(symbol, FftPlanning::Estimate).apply(x);
   const Eigen::VectorXcd b = BlockCirculant(symbol, FftPlanning::Measure).apply(x);
   EXPECT_LE((a - b).norm(), 1e-13 * a.norm());
@@ -118,7 +111,7 @@ TEST_P(ImpedanceMatchesPhysical, ApplyAndWake) {
   const Eigen::MatrixXcd k = p.G.inverse();
   const Eigen::MatrixXcd z_ref = k * h_shift;
   EXPECT_LE((z.to_dense(gamma) - z_ref).norm(), 1e-12 * z_ref.norm());
-  const Eigen::VectorXcd x = random_vector(z.size(), 4);
+  const Eigen::VectorXcd x = fasttest::random_vector(z.size(), 4);
   Eigen::VectorXcd y(z.size());
   z.apply(gamma, x, y);
   EXPECT_LE((y - z_ref * x).norm(), 1e-12 * z_ref.norm() * x.norm());

@@ -34,13 +34,6 @@ bool row_has_common_axis(const BladeRow& row) {
   return true;
 }
 
-Eigen::VectorXcd random_vector(Eigen::Index n, std::uint64_t seed) {
-  fasttest::Uniform u(seed);
-  Eigen::VectorXcd x(n);
-  for (Eigen::Index i = 0; i < n; ++i) x(i) = u.complex(1.0);
-  return x;
-}
-
 // A shift between the row's eigenvalues: well inside the spectrum's range, off the real axis.
 cd inner_shift(const RowImpedance& model) {
   return cd(1.05, 0.03) * model.blade(0).mass(0, 0) / model.blade(0).stiffness(0);
@@ -56,7 +49,7 @@ TEST_P(CirculantExact, EveryWaveCoarseIsTheExactInverse) {
   const cd sigma = inner_shift(model);
   const CirculantPreconditioner p(model, sigma, c.n);
   EXPECT_EQ(static_cast<int>(p.coarse_set().size()), c.n);
-  const Eigen::VectorXcd b = random_vector(model.size(), 11);
+  const Eigen::VectorXcd b = fasttest::random_vector(model.size(), 11);
   Eigen::VectorXcd x(model.size());
   p.apply(b, x);
   const Eigen::VectorXcd ref = model.to_dense(sigma).fullPivLu().solve(b);
@@ -70,7 +63,7 @@ TEST_P(CirculantExact, TunedRowWithoutCoarseWavesIsTheExactInverse) {
   const RowImpedance model(row, table);
   const cd sigma = inner_shift(model);
   const CirculantPreconditioner p(model, sigma, 0);
-  const Eigen::VectorXcd b = random_vector(model.size(), 12);
+  const Eigen::VectorXcd b = fasttest::random_vector(model.size(), 12);
   Eigen::VectorXcd x(model.size());
   p.apply(b, x);
   const Eigen::VectorXcd ref = model.to_dense(sigma).fullPivLu().solve(b);
@@ -132,7 +125,7 @@ TEST(CirculantPreconditioner, PreconditionedShiftSolveMatchesDensePhysical) {
     const cd sigma = inner_shift(op.solver().model());
     const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Circulant, 3);
     EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Circulant);
-    const Eigen::VectorXcd b = random_vector(op.rows(), 13);
+    const Eigen::VectorXcd b = fasttest::random_vector(op.rows(), 13);
     const Eigen::VectorXcd z = solver.solve(b);
     Eigen::MatrixXcd shifted = phys.H;
     shifted.diagonal().array() -= sigma;
@@ -151,7 +144,7 @@ TEST(CirculantPreconditioner, AutoKeepsOneAndSolvesWithIt) {
   const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Auto);
   EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Auto);  // undecided before a solve
   Eigen::MatrixXcd b(op.rows(), 3);
-  for (int j = 0; j < 3; ++j) b.col(j) = random_vector(op.rows(), 20 + j);
+  for (int j = 0; j < 3; ++j) b.col(j) = fasttest::random_vector(op.rows(), 20 + j);
   const Eigen::MatrixXcd z = solver.solve(b);
   EXPECT_NE(solver.preconditioner(), ShiftPreconditioner::Auto);
   Eigen::MatrixXcd shifted = phys.H;
@@ -176,7 +169,7 @@ TEST(CirculantPreconditioner, AutoSwitchesWhenTheKeptOneFails) {
   const cd sigma = inner_shift(op.solver().model());
   const MistunedShiftSolver solver = op.shift_solver(sigma, ShiftPreconditioner::Auto, 1);
   Eigen::MatrixXcd b = Eigen::MatrixXcd::Zero(op.rows(), 2);
-  b.col(1) = random_vector(op.rows(), 15);
+  b.col(1) = fasttest::random_vector(op.rows(), 15);
   const Eigen::MatrixXcd z = solver.solve(b.leftCols(1));
   EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Circulant);
   EXPECT_EQ(z.norm(), 0.0);

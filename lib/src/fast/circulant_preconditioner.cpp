@@ -221,10 +221,9 @@ void CirculantPreconditioner::apply(const Eigen::Ref<const Eigen::VectorXcd>& v,
                                 std::to_string(v.size()) + " and " + std::to_string(u.size()) +
                                 ", expected N d = " + std::to_string(size));
   }
-  // Contiguous copies: Eigen::Ref may carry an inner stride only for matrices, but be safe.
-  const Eigen::VectorXcd in = v;
+  // Eigen::Ref of a vector has unit inner stride: v and u are contiguous.
   Eigen::VectorXcd waves(size);
-  fft_->forward(in.data(), waves.data());
+  fft_->forward(v.data(), waves.data());
   const int k = static_cast<int>(coarse_.size());
   Eigen::VectorXcd coarse(static_cast<Eigen::Index>(k) * d_);
   for (int p = 0; p < k; ++p)
@@ -235,9 +234,8 @@ void CirculantPreconditioner::apply(const Eigen::Ref<const Eigen::VectorXcd>& v,
     for (int p = 0; p < k; ++p)
       waves.segment(static_cast<Eigen::Index>(coarse_[p]) * d_, d_) = y.segment(p * d_, d_);
   }
-  Eigen::VectorXcd out(size);
-  fft_->backward(waves.data(), out.data());
-  u = out / static_cast<double>(n_);
+  fft_->backward(waves.data(), u.data());
+  u /= static_cast<double>(n_);
 }
 
 }  // namespace bladerow

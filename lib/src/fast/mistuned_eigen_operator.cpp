@@ -62,34 +62,35 @@ MistunedShiftSolver::MistunedShiftSolver(std::shared_ptr<const KrylovSolver> sol
   if (!truncated_) stats_->chosen = ShiftPreconditioner::Circulant;
 }
 
-GmresSummary MistunedShiftSolver::solve_circulant(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x,
-                                                  int max_iterations) const {
+GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
+                                             Eigen::VectorXcd& x, int max_iterations) const {
   const RowImpedance* model = &solver_->model();
-  const CirculantPreconditioner* p = circulant_.get();
   const std::complex<double> sigma = sigma_;
+  VectorMap precondition;
+  if (which == ShiftPreconditioner::Circulant) {
+    const CirculantPreconditioner* p = circulant_.get();
+    precondition = [p](const Eigen::Ref<const Eigen::VectorXcd>& in,
+                       Eigen::Ref<Eigen::VectorXcd> out) { p->apply(in, out); };
+  } else {
+    const KrylovFactor* lu = truncated_.get();
+    precondition = [lu](const Eigen::Ref<const Eigen::VectorXcd>& in,
+                        Eigen::Ref<Eigen::VectorXcd> out) {
+      out = in;
+      lu->precondition(out);
+    };
+  }
   GmresOptions o = solver_->options().gmres;
   o.max_iterations = max_iterations;
   x = Eigen::VectorXcd::Zero(kb.size());
   return gmres([model, sigma](const Eigen::Ref<const Eigen::VectorXcd>& in,
                               Eigen::Ref<Eigen::VectorXcd> out) { model->apply(sigma, in, out); },
-               [p](const Eigen::Ref<const Eigen::VectorXcd>& in, Eigen::Ref<Eigen::VectorXcd> out) {
-                 p->apply(in, out);
-               },
-               kb, x, o);
-}
-
-GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
-                                             Eigen::VectorXcd& x) const {
-  if (which == ShiftPreconditioner::Circulant) {
-    return solve_circulant(kb, x, solver_->options().gmres.max_iterations);
-  }
-  x.resize(0);
-  return truncated_->solve(kb, x).gmres;
+               precondition, kb, x, o);
 }
 
 GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const {
+  const int limit = solver_->options().gmres.max_iterations;
   if (stats_->chosen != ShiftPreconditioner::Auto) {
-    const GmresSummary s = solve_with(stats_->chosen, kb, x);
+    const GmresSummary s = solve_with(stats_->chosen, kb, x, limit);
     // A later right-hand side the kept preconditioner cannot solve (not even to the accepted
     // stagnation level): the other one, if there is one, kept from then on if it succeeds.
     const ShiftPreconditioner other = stats_->chosen == ShiftPreconditioner::Circulant
@@ -99,7 +100,7 @@ GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::V
         other == ShiftPreconditioner::Circulant ? circulant_ != nullptr : truncated_ != nullptr;
     if (acceptable(s) || !available) return s;
     Eigen::VectorXcd y;
-    const GmresSummary t = solve_with(other, kb, y);
+    const GmresSummary t = solve_with(other, kb, y, limit);
     if (!acceptable(t)) {
       stats_->iterations += t.iterations;  // both failed: s is counted by solve()
       return s;
@@ -110,30 +111,18 @@ GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::V
     x = std::move(y);
     return t;
   }
-  const int limit = solver_->options().gmres.max_iterations;
   // Auto, first solve: the trial (see the header).
   Eigen::VectorXcd xc;
-  const GmresSummary c = solve_circulant(kb, xc, std::min(limit, kCirculantTrialIterations));
+  const GmresSummary c = solve_with(ShiftPreconditioner::Circulant, kb, xc,
+                                    std::min(limit, kCirculantTrialIterations));
   if (!c.converged()) {
     stats_->iterations += c.iterations;
     stats_->chosen = ShiftPreconditioner::Truncated;
-    x.resize(0);
-    return truncated_->solve(kb, x).gmres;
+    return solve_with(ShiftPreconditioner::Truncated, kb, x, limit);
   }
   if (c.iterations > 1) {
-    KrylovOptions capped = solver_->options();
-    capped.gmres.max_iterations = c.iterations - 1;
-    Eigen::VectorXcd xt = Eigen::VectorXcd::Zero(kb.size());
-    const RowImpedance* model = &solver_->model();
-    const std::complex<double> sigma = sigma_;
-    const KrylovFactor* lu = truncated_.get();
-    const GmresSummary t =
-        gmres([model, sigma](const Eigen::Ref<const Eigen::VectorXcd>& in,
-                             Eigen::Ref<Eigen::VectorXcd> out) { model->apply(sigma, in, out); },
-              [lu](const Eigen::Ref<const Eigen::VectorXcd>& in, Eigen::Ref<Eigen::VectorXcd> out) {
-                out = lu->solve_truncated(in);
-              },
-              kb, xt, capped.gmres);
+    Eigen::VectorXcd xt;
+    const GmresSummary t = solve_with(ShiftPreconditioner::Truncated, kb, xt, c.iterations - 1);
     if (t.converged()) {
       stats_->iterations += c.iterations;
       stats_->chosen = ShiftPreconditioner::Truncated;

@@ -50,6 +50,10 @@ namespace detail {
 class FftEngine;
 }
 
+/// The coarse waves by default (least_stable_eigen.hpp): 8 to 128 gave the same 10-11
+/// iterations on the bending shift of the Rotor-12-like row; 16 keeps E_S at 32 x 32.
+inline constexpr int kDefaultCoarseWaves = 16;
+
 class CirculantPreconditioner {
  public:
   /// Needs 0 <= coarse_waves (at most N are used) and a finite sigma; std::invalid_argument

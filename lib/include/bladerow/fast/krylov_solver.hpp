@@ -62,6 +62,8 @@ class KrylovFactor {
   KrylovSummary solve(const Eigen::Ref<const Eigen::VectorXcd>& f, Eigen::VectorXcd& x) const;
   /// x_q = Z_q(gamma)^{-1} f (the truncated approximation).
   Eigen::VectorXcd solve_truncated(const Eigen::Ref<const Eigen::VectorXcd>& f) const;
+  /// x <- Z_q(gamma)^{-1} x in place (the preconditioner alone, for other Krylov drivers).
+  void precondition(Eigen::Ref<Eigen::VectorXcd> x) const { lu_.solve(x); }
   std::complex<double> gamma() const { return gamma_; }
   /// Moves to a new gamma by re-factorising Z_q in place (TruncatedLU::refactor).
   void refactor(std::complex<double> gamma);

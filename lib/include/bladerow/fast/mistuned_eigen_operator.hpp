@@ -32,9 +32,6 @@ enum class ShiftPreconditioner { Auto, Truncated, Circulant };
 /// "auto", "truncated", "circulant".
 std::string ToString(ShiftPreconditioner p);
 
-/// The coarse waves of the circulant preconditioner by default.
-inline constexpr int kDefaultCoarseWaves = 16;
-
 class MistunedShiftSolver {
  public:
   /// (H - sigma I)^{-1} b, column by column. A solve that stagnates above the GMRES
@@ -64,10 +61,9 @@ class MistunedShiftSolver {
   };
   MistunedShiftSolver(std::shared_ptr<const KrylovSolver> solver, std::complex<double> sigma,
                       ShiftPreconditioner which, int coarse_waves);
-  GmresSummary solve_circulant(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x,
-                               int max_iterations) const;
+  // GMRES from zero with `which` (set up) and at most max_iterations iterations.
   GmresSummary solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
-                          Eigen::VectorXcd& x) const;
+                          Eigen::VectorXcd& x, int max_iterations) const;
   GmresSummary solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const;
   std::shared_ptr<const KrylovSolver> solver_;
   std::complex<double> sigma_;
