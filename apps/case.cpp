@@ -19,6 +19,13 @@ std::string ToString(SolverMethod method) {
   return "?";
 }
 
+const std::vector<std::string>& solver_method_names() {
+  static const std::vector<std::string> names = {"automatic", "e-matrix", "physical", "auto",
+                                                 "dense",     "tuned",    "woodbury", "krylov",
+                                                 "schur",     "truncated"};
+  return names;
+}
+
 std::string ToString(SweepParameter parameter) {
   switch (parameter) {
     case SweepParameter::MistuningLevel:

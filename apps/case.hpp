@@ -13,6 +13,7 @@
 
 #include "bladerow/aero/cascade_geometry.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "bladerow/fast/solver_choice.hpp"
 #include "bladerow/structure/blade_properties.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/dof_model.hpp"
@@ -20,13 +21,33 @@
 
 namespace bladerow::cli {
 
-/// How the eigen- and response problems are solved (results.json records what was used).
-///  * Automatic: the tuned per-r blocks when the row is tuned, else the dense E-matrix form.
+/// The eigen-solver of the flutter engine (flutter_engine.hpp: [flutter], [rootlocus], [sweep]
+/// and all-modes [modes]; results.json records what was used).
+///  * Automatic: the tuned per-r blocks when the row is tuned, else a dense form.
 ///  * EMatrix / Physical: the two dense formulations (solvers/formulation.hpp), always.
 ///  * Tuned: the per-r blocks; only for a tuned row (validated).
 enum class SolverMethod { Automatic, EMatrix, Physical, Tuned };
 /// "automatic", "e-matrix", "physical", "tuned".
 std::string ToString(SolverMethod method);
+
+/// `[solver]`: solver.method in either vocabulary, and the limits of the run.
+///  * the app's names: "automatic" (= the library's "auto"), "e-matrix", "physical" (the dense
+///    formulations of solvers/, for every analysis);
+///  * the library's SolverChoice names (fast/solver_choice.hpp): "auto", "dense", "tuned",
+///    "woodbury", "krylov", "schur", "truncated", forcing that path for [response] and [modes]
+///    (case_reader.cpp rejects a forced path that does not serve an analysis of the case).
+struct SolverSpec {
+  std::string method = "automatic";    ///< as the case writes it
+  std::optional<SolverChoice> forced;  ///< a library path forced; unset: automatic or e-matrix /
+                                       ///< physical (then RunSpec::solver says which)
+  int threads = 1;                     ///< KrylovOptions::threads of response sweeps, >= 1
+  double memory_limit_gib = 8.0;       ///< dense analyses needing more are rejected, > 0
+
+  /// The app's dense formulations: "e-matrix", "physical" ("dense" is the library's physical).
+  bool dense_formulation() const { return method == "e-matrix" || method == "physical"; }
+};
+/// Every admissible solver.method, the app's names first.
+const std::vector<std::string>& solver_method_names();
 
 /// The k range of a root locus or a flutter search (flutter/k_grid.hpp).
 struct KRange {
@@ -36,9 +57,10 @@ struct KRange {
   bool logarithmic = true;
 };
 
-/// `modes`: every eigenvalue and mode shape at each k.
+/// `modes`: eigenvalues and mode shapes at each k: every mode, or the `count` least stable.
 struct ModesAnalysis {
   std::vector<double> k;
+  std::optional<int> count;  ///< unset: all N d modes; set: the least stable `count`
 };
 
 /// `rootlocus`: every eigenvalue branch over a k range, tracked.
@@ -103,7 +125,8 @@ struct RunSpec {
   BladeProperties blade;  ///< the tuned blade
   std::vector<Mistuning> mistuning;
   AeroOptions aero;
-  SolverMethod solver = SolverMethod::Automatic;
+  SolverMethod solver = SolverMethod::Automatic;  ///< the flutter engine's eigen-solver
+  SolverSpec solver_spec;                         ///< solver.method as given, the limits
 
   std::optional<ModesAnalysis> modes;
   std::optional<RootLocusAnalysis> rootlocus;

@@ -6,6 +6,8 @@
 // positions, so a message always points at the line that holds the offending text.
 #include "case_reader.hpp"
 
+#include "analysis_paths.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -23,7 +25,10 @@ namespace bladerow::cli {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr int kMaxBlades = 4096;  // dense O((N d)^3) solvers
+// N: the fast paths run to 2^20 blades; what a dense analysis can hold is checked by
+// check_paths (analysis_paths.hpp) against solver.memory_limit_gib.
+constexpr int kMaxBlades = 1 << 20;
+constexpr int kMaxThreads = 256;
 constexpr int kMaxKPoints = 10000;
 constexpr int kMaxResponsePoints = 1000000;
 
@@ -375,7 +380,6 @@ const std::vector<std::string> kVariantKeys = {"name",      "label",   "row",   
                                                "mistuning", "aero",    "solver",   "modes",
                                                "rootlocus", "flutter", "response", "sweep"};
 const std::vector<std::string> kDofNames = {"coupled", "torsion-only", "bending-only"};
-const std::vector<std::string> kSolverNames = {"automatic", "e-matrix", "physical", "tuned"};
 const std::vector<std::string> kKindNames = {"none", "alternating", "random-normal", "rogue-blade",
                                              "explicit"};
 const std::vector<std::string> kScaleNames = {"relative", "absolute"};
@@ -663,7 +667,7 @@ void read_one_mistuning(Reader& r, const Scope& s, const RunSpec& run, Mistuning
       r.error(s.find("column"), s.field("column"), "only applies with 'file'");
       ok = false;
     }
-    const auto values = r.real_list(s, "values", true, any, "", 100000);
+    const auto values = r.real_list(s, "values", true, any, "", kMaxBlades);
     if (!values) {
       ok = false;
       return;
@@ -762,10 +766,35 @@ void read_aero_and_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) 
       ok = false;
   }
   const Scope solver = r.child(root, "solver");
-  r.check_keys(solver, {"method"});
+  r.check_keys(solver, {"method", "threads", "memory_limit_gib"});
   if (solver.find("method")) {
-    if (const auto i = r.choice(solver, "method", false, kSolverNames))
-      run.solver = static_cast<SolverMethod>(*i);
+    if (const auto i = r.choice(solver, "method", false, solver_method_names())) {
+      const std::string& name = solver_method_names()[*i];
+      run.solver_spec.method = name;
+      // The flutter engine's eigen-solver; "dense" is the library's physical formulation.
+      if (name == "e-matrix")
+        run.solver = SolverMethod::EMatrix;
+      else if (name == "physical" || name == "dense")
+        run.solver = SolverMethod::Physical;
+      else if (name == "tuned")
+        run.solver = SolverMethod::Tuned;
+      else
+        run.solver = SolverMethod::Automatic;
+      if (name != "automatic" && name != "auto" && !run.solver_spec.dense_formulation())
+        run.solver_spec.forced = SolverChoiceFromString(name);
+    } else {
+      ok = false;
+    }
+  }
+  if (solver.find("threads")) {
+    if (const auto t = r.integer(solver, "threads", false, 1, kMaxThreads))
+      run.solver_spec.threads = static_cast<int>(*t);
+    else
+      ok = false;
+  }
+  if (solver.find("memory_limit_gib")) {
+    if (const auto v = r.real(solver, "memory_limit_gib", false, positive, "must be > 0"))
+      run.solver_spec.memory_limit_gib = *v;
     else
       ok = false;
   }
@@ -804,12 +833,19 @@ bool read_k_range(Reader& r, const Scope& s, KRange& range) {
 void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   const std::vector<std::string> range_keys = {"k_min", "k_max", "k_points", "spacing"};
   if (const Scope s = r.child(root, "modes"); !s.empty()) {
-    r.check_keys(s, {"k"});
+    r.check_keys(s, {"k", "count"});
     ModesAnalysis a;
     if (const auto k = r.real_list(s, "k", true, positive, "must be > 0", 1000))
       a.k = *k;
     else
       ok = false;
+    if (s.find("count") && run.blades >= 2) {
+      const long long modes = static_cast<long long>(run.blades) * dofs_per_blade(run.dof);
+      if (const auto n = r.integer(s, "count", false, 1, modes))
+        a.count = static_cast<int>(*n);
+      else
+        ok = false;
+    }
     run.modes = a;
   }
   if (const Scope s = r.child(root, "rootlocus"); !s.empty()) {
@@ -925,6 +961,11 @@ void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
     if (run.solver == SolverMethod::Tuned && !is_tuned(row)) {
       r.error(root.find("solver"), root.field("solver.method"),
               "'tuned' needs a tuned row, but the mistuning makes the blades differ");
+    }
+    const Scope solver = r.child(root, "solver");
+    for (const PathProblem& p : check_paths(run, row)) {
+      const Found at = p.key == "solver.method" ? solver.find("method") : root.find(p.key);
+      r.error(at ? at : root.find("row"), root.field(p.key), p.what);
     }
   } catch (const std::invalid_argument& e) {
     r.error(where, mistuning_table ? "mistuning" : "blade",

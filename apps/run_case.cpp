@@ -7,7 +7,7 @@
 #include <limits>
 #include <optional>
 
-#include "bladerow/fast/schur_sweep.hpp"
+#include "bladerow/fast/tuned_symbol.hpp"
 #include "bladerow/solvers/aeroelastic_system.hpp"
 #include "bladerow/solvers/complex_frequency.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
@@ -17,6 +17,8 @@
 #include "bladerow/solvers/wake_excitation.hpp"
 #include "csv_writer.hpp"
 #include "flutter_engine.hpp"
+#include "modes_solver.hpp"
+#include "response_solver.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -114,19 +116,53 @@ void write_row_json(JsonWriter& j, const RunSpec& run, const BladeRow& row) {
 
 // ---- modes and root locus ---------------------------------------------------------------------
 
+void least_stable_json(JsonWriter& j, const ModesReport& r) {
+  j.value("solver", r.path).value("solver_reason", r.reason).value("certified", r.certified);
+  if (r.has_least_stable) {
+    const LeastStableSummary& s = r.least_stable;
+    j.begin_object("least_stable_eigen");
+    j.value("method", ToString(s.method)).value("requested", s.requested).value("found", s.found);
+    j.value("certified", s.certified);
+    j.value("max_residual", s.max_residual).value("max_inner_residual", s.max_inner_residual);
+    j.value("mu_bar_bound", s.mu_bar_bound).value("inclusion_radius", s.inclusion_radius);
+    j.value("search_radius", s.search_radius);
+    j.value("shifts", s.shifts).value("circulant_shifts", s.circulant_shifts);
+    j.value("shift_re", s.shift.real()).value("shift_im", s.shift.imag());
+    j.value("operator_solves", s.operator_solves).value("gmres_iterations", s.gmres_iterations);
+    j.value("arnoldi_restarts", s.arnoldi_restarts);
+    j.end_object();
+  }
+  if (r.has_secular) {
+    const SecularEigenSummary& s = r.secular;
+    j.begin_object("secular_eigen");
+    j.value("converged", s.converged).value("complete", s.complete);
+    j.value("roots", s.roots).value("persisting", s.persisting);
+    j.value("mistuned_blades", s.mistuned_blades).value("iterations", s.iterations);
+    j.value("trace_error", s.trace_error).value("max_residual", s.max_residual);
+    j.end_object();
+  }
+}
+
 void run_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
-               const std::string& dir, Progress& progress, JsonWriter& j) {
+               const std::string& dir, Progress& progress, JsonWriter& j, std::string& path_used) {
   CsvWriter eig(join_path(dir, "eigenvalues.csv"), kEigenColumns);
   CsvWriter shapes(join_path(dir, "mode_shapes.csv"), kShapeColumns);
   CsvWriter ibpa(join_path(dir, "mode_ibpa.csv"), kIbpaColumns);
   j.begin_object("modes");
+  if (run.modes->count)
+    j.value("count", *run.modes->count);
+  else
+    j.value("count", "all");
   std::string used;
   j.begin_array("least_stable");
   int i = 0;
   for (const double k : run.modes->k) {
     progress.stage(prefix(run) + "modes at k = " + format_double(k) + " (" + std::to_string(++i) +
                    "/" + std::to_string(run.modes->k.size()) + ")");
-    const EigenResult res = engine.eigen(row, k, &used);
+    ModesReport report;
+    const EigenResult res = solve_modes(run, row, engine, k, report);
+    used = report.path;
+    path_used = report.path + " (" + report.reason + ")";
     for (std::size_t m = 0; m < res.modes.size(); ++m) {
       const Eigenmode& e = res.modes[m];
       const int mode = static_cast<int>(m);
@@ -153,11 +189,18 @@ void run_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
         ibpa.end_row();
       }
     }
-    const Eigenmode& e = res.least_stable();
     j.begin_object();
-    j.value("k", k).value("mu_bar", e.frequency.mu_bar).value("nu_bar", e.frequency.nu_bar);
-    j.value("dominant_r", e.dominant_r).value("flutter", res.flutter());
-    j.value("inverse_participation_ratio", inverse_participation_ratio(e.blades));
+    j.value("k", k).value("modes", static_cast<long>(res.modes.size()));
+    if (res.modes.empty()) {
+      j.null("mu_bar").null("nu_bar").null("dominant_r").null("flutter");
+      j.null("inverse_participation_ratio");
+    } else {
+      const Eigenmode& e = res.least_stable();
+      j.value("mu_bar", e.frequency.mu_bar).value("nu_bar", e.frequency.nu_bar);
+      j.value("dominant_r", e.dominant_r).value("flutter", res.flutter());
+      j.value("inverse_participation_ratio", inverse_participation_ratio(e.blades));
+    }
+    least_stable_json(j, report);
     j.end_object();
     progress.advance();
   }
@@ -353,97 +396,172 @@ std::vector<double> response_grid(const ResponseAnalysis& a,
   return w;
 }
 
+/// The uniform grid plus, for a row without computed resonances, 3 points inside each of the
+/// two cells beside every local maximum of the uniform grid's curves (`peaks`: indices).
+std::vector<double> local_maxima_grid(const std::vector<double>& uniform,
+                                      const std::vector<std::size_t>& peaks) {
+  std::vector<double> w = uniform;
+  for (const std::size_t i : peaks)
+    for (const double t : {0.25, 0.5, 0.75}) {
+      if (i > 0) w.push_back(uniform[i - 1] + t * (uniform[i] - uniform[i - 1]));
+      if (i + 1 < uniform.size()) w.push_back(uniform[i] + t * (uniform[i + 1] - uniform[i]));
+    }
+  std::sort(w.begin(), w.end());
+  w.erase(std::unique(w.begin(), w.end()), w.end());
+  return w;
+}
+
 using ResponseFn = std::function<Eigen::MatrixXcd(double)>;
 
-struct Peak {
-  double omega = 0.0, amplitude = -1.0;
-  int blade = 0;
+/// max_s |X_s,dof| at each frequency of a grid, and the blade that attains it.
+struct Curve {
+  std::vector<double> amplitude;
+  std::vector<int> blade;
+  void add(const Eigen::MatrixXcd& X, int col) {
+    Eigen::Index s = 0;
+    amplitude.push_back(X.col(col).cwiseAbs().maxCoeff(&s));
+    blade.push_back(static_cast<int>(s));
+  }
 };
 
-void write_response_rows(CsvWriter& csv, int R, double k, const std::vector<double>& grid,
-                         const ResponseFn& response, Progress& progress, double units_per_point,
-                         std::vector<double>& max_h, std::vector<double>& max_a) {
-  max_h.assign(grid.size(), 0.0);
-  max_a.assign(grid.size(), 0.0);
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Eigen::MatrixXcd X = response(grid[i]);
-    for (Eigen::Index s = 0; s < X.rows(); ++s) {
-      csv.add(R)
-          .add(k)
-          .add(grid[i])
-          .add(static_cast<int>(s))
-          .add(X(s, 0).real())
-          .add(X(s, 0).imag())
-          .add(X(s, 1).real())
-          .add(X(s, 1).imag());
-      csv.end_row();
+/// Local maxima (not below both neighbours; ends included) of either curve.
+std::vector<std::size_t> local_maxima(const Curve& a, const Curve& b) {
+  std::vector<std::size_t> out;
+  for (const Curve* c : {&a, &b}) {
+    const std::vector<double>& v = c->amplitude;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if ((i == 0 || v[i] >= v[i - 1]) && (i + 1 == v.size() || v[i] >= v[i + 1]) && v[i] > 0.0)
+        out.push_back(i);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+void write_response(CsvWriter& csv, int R, double k, double omega, const Eigen::MatrixXcd& X) {
+  for (Eigen::Index s = 0; s < X.rows(); ++s) {
+    csv.add(R)
+        .add(k)
+        .add(omega)
+        .add(static_cast<int>(s))
+        .add(X(s, 0).real())
+        .add(X(s, 0).imag())
+        .add(X(s, 1).real())
+        .add(X(s, 1).imag());
+    csv.end_row();
+  }
+}
+
+/// Solves `grid` in chunks (progress between them) through `solve`, writes every row, and
+/// returns the curves (h, alpha).
+void sweep_and_write(
+    CsvWriter& csv, int R, double k, const std::vector<double>& grid,
+    const std::function<std::vector<ForcedResponse>(const std::vector<double>&)>& solve,
+    std::size_t chunk, Progress& progress, double units_per_point, Curve& h, Curve& alpha) {
+  h = Curve();
+  alpha = Curve();
+  for (std::size_t first = 0; first < grid.size(); first += chunk) {
+    const std::vector<double> part(
+        grid.begin() + static_cast<std::ptrdiff_t>(first),
+        grid.begin() + static_cast<std::ptrdiff_t>(std::min(grid.size(), first + chunk)));
+    const std::vector<ForcedResponse> res = solve(part);
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      write_response(csv, R, k, part[i], res[i].blades);
+      h.add(res[i].blades, 0);
+      alpha.add(res[i].blades, 1);
     }
-    max_h[i] = X.col(0).cwiseAbs().maxCoeff();
-    max_a[i] = X.col(1).cwiseAbs().maxCoeff();
-    progress.advance(units_per_point);
+    progress.advance(units_per_point * static_cast<double>(part.size()));
   }
 }
 
 /// The peak of max_s |X_s,dof| near the best grid point, refined by golden section
-/// (solvers/response_peak.hpp) inside the grid cell on either side of it.
+/// (solvers/response_peak.hpp) inside the grid cell on either side of it, to `tolerance` in
+/// omega/omega0.
 ResponsePeak refine_peak(const ResponseFn& response, const std::vector<double>& grid,
-                         const std::vector<double>& curve, ResponseDof dof) {
-  const auto best =
-      static_cast<std::size_t>(std::max_element(curve.begin(), curve.end()) - curve.begin());
+                         const Curve& curve, ResponseDof dof, double tolerance) {
+  const auto best = static_cast<std::size_t>(
+      std::max_element(curve.amplitude.begin(), curve.amplitude.end()) - curve.amplitude.begin());
   const double lo = grid[best == 0 ? 0 : best - 1];
   const double hi = grid[std::min(best + 1, grid.size() - 1)];
   ResponsePeak grid_peak;
   grid_peak.omega_ratio = grid[best];
-  grid_peak.amplitude = curve[best];
-  const Eigen::MatrixXcd X = response(grid[best]);
-  X.col(dof == ResponseDof::Torsion ? 1 : 0).cwiseAbs().maxCoeff(&grid_peak.blade);
+  grid_peak.amplitude = curve.amplitude[best];
+  grid_peak.blade = curve.blade[best];
   if (!(hi > lo)) return grid_peak;
   PeakSearchOptions o;
   o.dof = dof;
   o.grid_points = 9;
   o.refined_candidates = 3;
-  o.tolerance = 1e-13 * hi;
+  o.tolerance = tolerance * hi;
   const ResponsePeak p = find_response_peak(response, lo, hi, o);
   return p.amplitude >= grid_peak.amplitude ? p : grid_peak;
 }
 
+// Golden-section tolerance of the peak search (relative to omega): 1e-13 when the grid is refined
+// around every resonance (undamped peaks are ~|mu_j| wide), 1e-9 for rows without computed
+// resonances (their peak searches cost a large-row solve each; (1e-9 / 1e-5)^2 = 1e-8 relative
+// error in the amplitude of a peak 1e-5 wide).
+constexpr double kPeakToleranceResonances = 1e-13;
+constexpr double kPeakToleranceLarge = 1e-9;
+// Evaluations of one refine_peak (9 grid points, 3 golden sections), for the cost model and
+// the progress estimate.
+constexpr double kPeakSolvesResonances = 50.0;
+constexpr double kPeakSolvesLarge = 55.0;
+
+int peak_dofs(DofModel dof) {
+  return dof == DofModel::Coupled ? 2 : 1;
+}
+
+std::vector<double> uniform_grid(const ResponseAnalysis& a) {
+  ResponseAnalysis u = a;
+  u.refine = false;
+  return response_grid(u, {});
+}
+
+/// results.json's account of the path: {"path", "reason", ...} (see docs/app.md).
+void response_report_json(JsonWriter& j, const ResponseSolver& solver) {
+  const ResponseReport& r = solver.report();
+  j.value("solver", r.path).value("solver_reason", r.reason);
+  j.value("mistuned_blades", r.mistuned).value("solves", r.solves);
+  j.value("resonances", solver.resonance_source());
+  if (r.path == "krylov") {
+    j.begin_object("krylov");
+    j.value("max_gmres_iterations", r.max_gmres_iterations);
+    j.value("max_relative_residual", r.max_gmres_residual);
+    j.value("not_converged", r.gmres_not_converged);
+    j.end_object();
+  }
+  if (r.path == "truncated") {
+    j.begin_object("truncated");
+    j.value("approximation", true).value("max_relative_residual", r.max_truncated_residual);
+    j.end_object();
+  }
+}
+
 void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
-                  const std::string& dir, Progress& progress, JsonWriter& j) {
+                  const std::string& dir, Progress& progress, JsonWriter& j,
+                  std::string& path_used) {
   const ResponseAnalysis& a = *run.response;
+  progress.stage(prefix(run) + "response: aerodynamic coefficients at k = " + format_double(a.k) +
+                 " (" + std::to_string(run.blades) + " phase angles)");
   const AeroTable& table = engine.table(a.k);
   const BladeRow tuned = build_tuned_row(run);
-  // Solvers: the tuned per-r problems for a tuned row; for a mistuned one, automatic takes
-  // the Schur-form sweep (fast/schur_sweep.hpp: one O((N d)^3) decomposition per k, then a
-  // triangular solve per frequency, backward stable), e-matrix / physical a dense LU per
-  // frequency (solvers/forced_response.hpp).
-  const bool use_tuned =
-      run.solver == SolverMethod::Tuned || (run.solver == SolverMethod::Automatic && is_tuned(row));
-  const bool use_schur = !use_tuned && run.solver == SolverMethod::Automatic;
-  std::optional<AeroelasticSystem> system;
-  std::optional<SchurSweep> schur;
-  std::string solver_name = "tuned";
-  progress.stage(prefix(run) + "response: eigenvalues at k = " + format_double(a.k));
-  std::vector<ComplexFrequency> resonances;
-  if (use_schur) {
-    schur.emplace(row, table);
-    solver_name = "schur-sweep";
-    const Eigen::VectorXcd gammas = schur->eigenvalues();
-    for (Eigen::Index i = 0; i < gammas.size(); ++i)
-      resonances.push_back(frequency_from_gamma(gammas(i)));
-  } else {
-    EigenResult modes;
-    if (use_tuned) {
-      modes = eigen_tuned(row, table);
-    } else {
-      const Formulation f =
-          run.solver == SolverMethod::Physical ? Formulation::Physical : Formulation::EMatrix;
-      system = assemble_system(row, table, f);
-      solver_name = f == Formulation::Physical ? "dense-physical" : "dense-e-matrix";
-      modes = solve_eigen(*system);
-    }
-    for (const Eigenmode& m : modes.modes) resonances.push_back(m.frequency);
-  }
-  const EigenResult tuned_modes = eigen_tuned(tuned, table);
+  progress.stage(prefix(run) + "response: solver at k = " + format_double(a.k));
+  ResponseSolver solver(row, table, run);
+  const TunedSymbol tuned_symbol(tuned, table);
+  const std::vector<TunedMode> tuned_modes = tuned_symbol.eigen();
+
+  const bool resonances = solver.has_resonances();
+  const std::vector<double> first_grid =
+      resonances ? response_grid(a, solver.resonances()) : uniform_grid(a);
+  const double peak_solves =
+      (resonances ? kPeakSolvesResonances : kPeakSolvesLarge) * peak_dofs(run.dof);
+  const double orders = static_cast<double>(a.engine_orders.size());
+  solver.prepare(static_cast<long>(
+      orders * (first_grid.size() * (resonances || !a.refine ? 1 : 3) + peak_solves)));
+  path_used = solver.report().path + " (" + solver.report().reason + ")";
+  const std::size_t chunk = std::max<std::size_t>(
+      2 * static_cast<std::size_t>(run.solver_spec.threads), (first_grid.size() + 24) / 25);
 
   CsvWriter csv(join_path(dir, "response.csv"), kResponseColumns);
   CsvWriter tuned_csv(join_path(dir, "response_tuned.csv"), kResponseColumns);
@@ -453,39 +571,66 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
   j.value("uniform_points", a.points)
       .value("refine", a.refine)
       .value("wake_amplitude", a.wake_amplitude);
-  j.value("solver", solver_name).value("tuned_solver", "tuned");
+  j.value("refinement", !a.refine    ? "none"
+                        : resonances ? "around every resonance"
+                                     : "around the local maxima of the uniform grid");
+  j.value("tuned_solver", "tuned");
   j.begin_array("engine_orders");
   for (const int R : a.engine_orders) {
     WakeExcitation wake;
     wake.engine_order = R;
     wake.amplitude = a.wake_amplitude;
     const ResponseFn mistuned_fn = [&](double w) -> Eigen::MatrixXcd {
-      if (use_tuned) return response_tuned(row, table, wake, w).blades;
-      if (use_schur) return schur->response(wake, w).blades;
-      return solve_response(*system, wake, w).blades;
+      Eigen::MatrixXcd X = solver.response(wake, w).blades;
+      progress.advance(1.0);
+      return X;
     };
     const ResponseFn tuned_fn = [&](double w) -> Eigen::MatrixXcd {
-      return response_tuned(tuned, table, wake, w).blades;
+      return tuned_symbol.response(wake, w).blades;
+    };
+    const auto mistuned_sweep = [&](const std::vector<double>& w) { return solver.sweep(wake, w); };
+    const auto tuned_sweep = [&](const std::vector<double>& w) {
+      std::vector<ForcedResponse> out;
+      for (const double x : w) out.push_back(tuned_symbol.response(wake, x));
+      return out;
     };
     std::vector<ComplexFrequency> wave_R;  // the tuned row responds in wave R only
-    for (const Eigenmode& m : tuned_modes.modes)
-      if (m.dominant_r == R) wave_R.push_back(m.frequency);
-    const std::vector<double> grid = response_grid(a, resonances);
+    for (const TunedMode& m : tuned_modes)
+      if (m.r == R) wave_R.push_back(m.frequency);
+    std::vector<double> grid = first_grid;
+    Curve h, al, th, ta;
+    if (!resonances && a.refine) {
+      // Two passes: the uniform grid's curves locate the peaks, the refined grid is written.
+      progress.stage(prefix(run) + "response R = " + std::to_string(R) + ": uniform grid (" +
+                     std::to_string(grid.size()) + " frequencies)");
+      for (std::size_t first = 0; first < grid.size(); first += chunk) {
+        const std::vector<double> part(
+            grid.begin() + static_cast<std::ptrdiff_t>(first),
+            grid.begin() + static_cast<std::ptrdiff_t>(std::min(grid.size(), first + chunk)));
+        for (const ForcedResponse& f : solver.sweep(wake, part)) {
+          h.add(f.blades, 0);
+          al.add(f.blades, 1);
+        }
+        progress.advance(static_cast<double>(part.size()));
+      }
+      grid = local_maxima_grid(grid, local_maxima(h, al));
+    }
     const std::vector<double> tuned_grid = response_grid(a, wave_R);
     progress.stage(prefix(run) + "response R = " + std::to_string(R) + " (" +
                    std::to_string(grid.size()) + " frequencies)");
-    std::vector<double> h, al, th, ta;
-    write_response_rows(csv, R, a.k, grid, mistuned_fn, progress, 1.0, h, al);
-    write_response_rows(tuned_csv, R, a.k, tuned_grid, tuned_fn, progress, 0.05, th, ta);
+    sweep_and_write(csv, R, a.k, grid, mistuned_sweep, chunk, progress, 1.0, h, al);
+    sweep_and_write(tuned_csv, R, a.k, tuned_grid, tuned_sweep, tuned_grid.size(), progress, 0.05,
+                    th, ta);
 
     j.begin_object();
     j.value("R", R).value("frequencies", static_cast<long>(grid.size()));
     j.value("tuned_frequencies", static_cast<long>(tuned_grid.size()));
     j.begin_array("peaks");
+    progress.stage(prefix(run) + "response R = " + std::to_string(R) + ": peaks");
+    const double tolerance = resonances ? kPeakToleranceResonances : kPeakToleranceLarge;
     const auto peak = [&](const char* which, const char* dof_name, ResponseDof dof,
-                          const ResponseFn& fn, const std::vector<double>& g,
-                          const std::vector<double>& curve) {
-      const ResponsePeak p = refine_peak(fn, g, curve, dof);
+                          const ResponseFn& fn, const std::vector<double>& g, const Curve& curve) {
+      const ResponsePeak p = refine_peak(fn, g, curve, dof, tolerance);
       peaks.add(R)
           .add(std::string(which))
           .add(std::string(dof_name))
@@ -516,6 +661,7 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
     j.end_object();
   }
   j.end_array();
+  response_report_json(j, solver);
   j.begin_array("tables")
       .value("", "response.csv")
       .value("", "response_tuned.csv")
@@ -529,8 +675,15 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
 
 double response_units(const RunSpec& run) {
   const ResponseAnalysis& a = *run.response;
-  const double refine = a.refine ? 11.0 * run.blades * 0.5 : 0.0;
-  return a.engine_orders.size() * 1.05 * (a.points + refine);
+  const double n = static_cast<double>(run.blades) * dofs_per_blade(run.dof);
+  const bool resonances = n <= kAllResonancesMaxUnknowns || run.solver_spec.dense_formulation() ||
+                          run.solver_spec.forced == SolverChoice::Schur ||
+                          run.solver_spec.forced == SolverChoice::Dense;
+  const double grid = !a.refine    ? a.points
+                      : resonances ? a.points + 11.0 * n * 0.5
+                                   : 4.0 * a.points;
+  const double peaks = (resonances ? kPeakSolvesResonances : kPeakSolvesLarge) * peak_dofs(run.dof);
+  return static_cast<double>(a.engine_orders.size()) * (1.05 * grid + peaks);
 }
 
 }  // namespace
@@ -561,17 +714,24 @@ void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress
       .value("label", run.label)
       .value("dir", run.name.empty() ? "." : run.name);
   write_row_json(j, run, row);
-  j.begin_object("solver");
-  j.value("method", ToString(run.solver));
-  j.value("eigen", FlutterEngine::eigen_solver_name(run.solver, row));
-  j.value("flutter_backend", FlutterEngine::backend_name());
-  j.end_object();
   j.begin_object("analyses");
-  if (run.modes) run_modes(run, row, engine, dir, progress, j);
+  std::string modes_path, response_path;
+  if (run.modes) run_modes(run, row, engine, dir, progress, j, modes_path);
   if (run.rootlocus) run_rootlocus(run, row, engine, dir, progress, j);
   if (run.flutter) run_flutter(run, row, engine, dir, progress, j);
   if (run.sweep) run_sweep(run, engine, dir, progress, j);
-  if (run.response) run_response(run, row, engine, dir, progress, j);
+  if (run.response) run_response(run, row, engine, dir, progress, j, response_path);
+  j.end_object();
+  // What ran (known once the analyses have chosen their paths).
+  j.begin_object("solver");
+  j.value("method", ToString(run.solver));
+  j.value("requested", run.solver_spec.method);
+  j.value("eigen", FlutterEngine::eigen_solver_name(run.solver, row));
+  j.value("flutter_backend", FlutterEngine::backend_name());
+  if (run.modes) j.value("modes", modes_path);
+  if (run.response) j.value("response", response_path);
+  j.value("threads", run.solver_spec.threads);
+  j.value("memory_limit_gib", run.solver_spec.memory_limit_gib);
   j.end_object();
   j.begin_object("aero");
   j.value("theory", "Whitehead (1960) incompressible flat-plate cascade (aero/whitehead.hpp)");

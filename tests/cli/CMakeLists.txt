@@ -19,3 +19,10 @@ bladerow_add_test(test_cli_examples test_cli_examples.cpp LABELS examples)
 target_compile_definitions(test_cli_examples PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
                                                      BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_examples bladerow_cli)
+
+# The fast paths through the tool (automatic and forced solver.method) against the dense
+# E-matrix solve, modes.count, and a row above the former 4096-blade cap (a few seconds).
+bladerow_add_test(test_cli_fast test_cli_fast.cpp)
+target_compile_definitions(test_cli_fast PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
+                                                 BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_fast bladerow_cli)

@@ -278,6 +278,20 @@ std::string edited(int line, const std::string& text, const std::string& append 
   return s + append;
 }
 
+/// kBase with `blades` blades (line 3).
+std::string with_blades(const std::string& toml, int blades) {
+  const std::string from = "blades = 4\n";
+  std::string s = toml;
+  s.replace(s.find(from), from.size(), "blades = " + std::to_string(blades) + "\n");
+  return s;
+}
+
+/// kBase with [flutter] (lines 12-14) instead of [modes], then `append`.
+std::string flutter_base(const std::string& append) {
+  const std::string base(kBase);
+  return base.substr(0, base.find("[modes]")) + "[flutter]\nk_min = 0.1\nk_max = 1.0\n" + append;
+}
+
 struct BadCase {
   const char* name;
   std::string toml;
@@ -415,6 +429,59 @@ const BadCase kBadCases[] = {
     {"VariantNameNotAFolder",
      std::string(kBase) + "[[variants]]\nname = \"../up\"\n",
      {kC + "15: variants[0].name: '../up' is not a folder name"}},
+    // Solvers and sizes (analysis_paths.hpp): N up to 2^20, dense analyses within the memory
+    // limit, a forced path that serves every analysis of the case.
+    {"TooManyBlades",
+     edited(3, "blades = 1048577"),
+     {kC + "3: row.blades: must be an integer in [2, 1048576], got 1048577"}},
+    {"AllModesTooLarge",
+     edited(3, "blades = 100000"),
+     {kC + "12: modes: [modes] without count keeps all N d = 100000 modes",
+      "more than the memory limit of 8 GiB (solver.memory_limit_gib); set modes.count"}},
+    {"DenseResponseTooLarge",
+     with_blades(edited(13, "k = 0.5\ncount = 2",
+                        "[solver]\nmethod = \"e-matrix\"\n[mistuning]\nkind = "
+                        "\"alternating\"\nlevel = 0.01\n[response]\nk = 0.5\n"
+                        "engine_orders = 1\nomega_min = 0.9\nomega_max = 1.1\n"),
+                 30000),
+     {"modes: [modes] with solver.method 'e-matrix' is a dense eigen-solve of N d = 30000",
+      "response: [response] with solver.method 'e-matrix' is a dense LU of N d = 30000"}},
+    {"DenseFlutterTooLarge",
+     with_blades(flutter_base("[mistuning]\nkind = \"rogue-blade\"\nlevel = 0.01\nblade = 3\n"),
+                 20000),
+     {kC + "12: flutter: [flutter] solves every eigenvalue at each k by a dense eigen-solve of "
+           "N d = 20000"}},
+    {"MemoryLimitLowered",
+     edited(13, "k = 0.5\ncount = 2", "[solver]\nmethod = \"dense\"\nmemory_limit_gib = 1e-9\n"),
+     {kC + "12: modes: [modes] with solver.method 'dense' is a dense eigen-solve of N d = 4"}},
+    {"MemoryLimitNotPositive",
+     std::string(kBase) + "[solver]\nmemory_limit_gib = 0\n",
+     {kC + "15: solver.memory_limit_gib: must be > 0, got 0"}},
+    {"UnknownSolverMethod",
+     std::string(kBase) + "[solver]\nmethod = \"fast\"\n",
+     {kC + "15: solver.method: 'fast' is not one of: automatic, e-matrix, physical, auto, dense, "
+           "tuned, woodbury, krylov, schur, truncated"}},
+    {"KrylovForFlutter",
+     flutter_base("[solver]\nmethod = \"krylov\"\n"),
+     {kC + "16: solver.method: 'krylov' serves [response] and [modes] only; [flutter] solves"}},
+    {"KrylovAllModes",
+     std::string(kBase) + "[solver]\nmethod = \"krylov\"\n",
+     {kC + "15: solver.method: 'krylov' finds the least stable modes, not all of them: set "
+           "modes.count"}},
+    {"SchurForModes",
+     std::string(kBase) + "[solver]\nmethod = \"schur\"\n",
+     {kC + "15: solver.method: 'schur' is a forced-response path and does not serve [modes]"}},
+    {"WoodburyMistunedAxes",
+     std::string(kBase) + "[solver]\nmethod = \"woodbury\"\n[mistuning]\nkind = "
+                          "\"alternating\"\nproperty = \"a\"\nscale = \"absolute\"\n"
+                          "level = 0.02\n",
+     {kC + "15: solver.method: 'woodbury' needs one elastic axis for every blade"}},
+    {"ModesCountTooLarge",
+     edited(13, "k = 0.5\ncount = 5"),
+     {kC + "14: modes.count: must be an integer in [1, 4], got 5"}},
+    {"ThreadsNotPositive",
+     std::string(kBase) + "[solver]\nthreads = 0\n",
+     {kC + "15: solver.threads: must be an integer in [1, 256], got 0"}},
 };
 
 INSTANTIATE_TEST_SUITE_P(Cli, CliBadCase, ::testing::ValuesIn(kBadCases),
