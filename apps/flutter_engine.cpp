@@ -122,8 +122,12 @@ double FlutterEngine::aero_seconds() const {
 }
 
 Locus FlutterEngine::root_locus(const BladeRow& row, const KRange& range) {
-  const RootLocus l = compute_root_locus(row, impl_->cache, impl_->locus_options(range));
+  const RootLocusOptions options = impl_->locus_options(range);
+  const RootLocus l = compute_root_locus(row, impl_->cache, options);
   Locus out;
+  const EigenPath p = describe_eigen_path(row, options.eigen);
+  out.path = p.path;
+  out.groups = p.groups;
   out.k = l.k;
   out.branches = l.branches;
   out.eigen_solves = l.eigen_solves;
@@ -141,6 +145,8 @@ FlutterOutcome FlutterEngine::flutter(const BladeRow& row, const KRange& range) 
   const FlutterSummary s = find_flutter(row, impl_->cache, o);
   FlutterOutcome out;
   out.eigen_solves = s.eigen_solves;
+  out.path = s.path;
+  out.groups = s.groups;
   switch (s.status) {
     case FlutterStatus::Flutter:
       out.status = "flutter";

@@ -36,6 +36,8 @@ struct Locus {
   int branches = 0;
   std::vector<std::vector<LocusPoint>> points;  ///< points[i][b]: branch b at k[i]
   int eigen_solves = 0;
+  std::string path;  ///< the eigen path that ran (FlutterSummary::path's vocabulary)
+  int groups = 1;    ///< independent blocks the branches were tracked in
 };
 
 /// One refined (or estimated) crossing of mu_bar = 0.
@@ -58,6 +60,8 @@ struct FlutterOutcome {
   bool has_mode = false;
   std::vector<Crossing> crossings;  ///< every crossing found, by speed ascending
   int eigen_solves = 0;
+  std::string path;    ///< the eigen path that ran (FlutterSummary::path)
+  int groups = 1;      ///< independent blocks the branches were tracked in
   std::string report;  ///< one line
 };
 

@@ -55,7 +55,7 @@ void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backe
   FlutterSummary s;
   for (auto _ : state) {
     AeroCache aero(r12::geometry(), row.size(), 0.0);
-    s = find_flutter(row, aero, search_options(backend, true));
+    s = find_flutter(row, aero, search_options(backend, row.size() <= 128));
     benchmark::DoNotOptimize(s.crossings.data());
   }
   state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
@@ -66,7 +66,7 @@ void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backe
   state.counters["crossings"] = static_cast<double>(s.crossings.size());
   state.counters["eigen_s"] = s.eigen_seconds;
   state.counters["aero_s"] = s.aero_seconds;
-  state.SetLabel(ToString(s.status));
+  state.SetLabel(ToString(s.status) + " " + s.path);
 }
 
 DofModel dof_of(int64_t arg) {
@@ -89,15 +89,37 @@ BENCHMARK(BM_FlutterSearchTuned)
     ->UseRealTime();
 
 // Random torsional-frequency mistuning, sigma = 0.005, seed 7 (structure/mistuning.hpp).
+// range(1): 0 dense E-matrix (every branch of the row tracked at once), 1 Automatic (the dense
+// physical eigen-solve: no period below N).
 void BM_FlutterSearchRandomMistuned(benchmark::State& state) {
   const BladeRow row = apply_deviations(r12::row(dof_of(state.range(0))), BladeField::OmegaAlpha,
                                         random_normal_deviations(r12::kBlades, 0.005, 7));
-  run_search(state, row, EigenBackend::DenseEMatrix);
+  run_search(state, row,
+             state.range(1) == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic);
 }
 BENCHMARK(BM_FlutterSearchRandomMistuned)
-    ->ArgName("coupled")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"coupled", "automatic"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
+// Alternating mistuning of omega_alpha (+-0.5 %, the paper's figs. 4-12), coupled, N blades.
+// range(1): 0 dense E-matrix, 1 Automatic (periodic: N/2 exact blocks of 4 x 4).
+void BM_FlutterSearchAlternating(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = apply_deviations(make_tuned_row(n, r12::blade(), DofModel::Coupled),
+                                        BladeField::OmegaAlpha, alternating_deviations(n, 0.01));
+  run_search(state, row,
+             state.range(1) == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic);
+}
+BENCHMARK(BM_FlutterSearchAlternating)
+    ->ArgNames({"N", "automatic"})
+    ->Args({56, 0})
+    ->Args({56, 1})
+    ->Args({1024, 1})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();

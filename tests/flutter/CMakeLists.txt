@@ -6,4 +6,5 @@ bladerow_add_test(test_flutter
   test_tracking.cpp
   test_flutter_status.cpp
   test_solvers_agree.cpp
-  test_rotor12_flutter.cpp)
+  test_rotor12_flutter.cpp
+  test_spectral_model.cpp)

@@ -15,10 +15,10 @@ using cd = std::complex<double>;
 
 /// The branch at trial k, followed by continuity from the bracket [p, q] (k between them):
 /// predicted eigenvalue = linear interpolation of the ends, reference mode = the nearer end's.
-BranchSample follow(const BladeRow& row, AeroCache& aero, const RootLocusOptions& options, double k,
-                    const BranchSample& p, const BranchSample& q, int expected_modes,
+BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
+                    double k, const BranchSample& p, const BranchSample& q, int expected_modes,
                     SolveCounters& counters, bool& ambiguous) {
-  ModeSet set = solve_modes(row, aero, options.eigen, k, expected_modes, counters);
+  ModeSet set = solve_group(model, aero, p.group, k, expected_modes, counters);
   const double t = (k - p.k) / (q.k - p.k);
   const cd predicted = p.gamma + t * (q.gamma - p.gamma);
   const BranchSample& nearer = std::abs(k - p.k) <= std::abs(k - q.k) ? p : q;
@@ -27,14 +27,14 @@ BranchSample follow(const BladeRow& row, AeroCache& aero, const RootLocusOptions
   return sample_of(set, m.index);
 }
 
-FlutterCrossing from_sample(const BranchSample& s) {
+FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const BranchSample& s) {
   FlutterCrossing c;
   c.k = s.k;
   c.gamma = s.gamma;
-  c.mu_bar = s.mode.frequency.mu_bar;
-  c.nu_bar = s.mode.frequency.nu_bar;
+  c.mu_bar = s.frequency.mu_bar;
+  c.nu_bar = s.frequency.nu_bar;
   c.speed = c.nu_bar / c.k;  // eq. (13)
-  c.mode = s.mode;
+  c.mode = model.mode(s.group, aero.table(s.k), s.gamma, s.vector);
   return c;
 }
 
@@ -43,13 +43,15 @@ FlutterCrossing from_sample(const BranchSample& s) {
 BranchSample sample_of(const ModeSet& set, int b) {
   BranchSample s;
   s.k = set.k;
+  s.group = set.group;
   s.gamma = set.gamma[static_cast<std::size_t>(b)];
+  s.frequency = set.frequency[static_cast<std::size_t>(b)];
+  s.dominant_r = set.dominant_r[static_cast<std::size_t>(b)];
   s.vector = set.vectors.col(b);
-  s.mode = set.modes[static_cast<std::size_t>(b)];
   return s;
 }
 
-FlutterCrossing refine_crossing(const BladeRow& row, AeroCache& aero,
+FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
                                 const RootLocusOptions& options, BranchSample lo, BranchSample hi,
                                 int expected_modes, double mu_tolerance, int max_iterations,
                                 SolveCounters& counters) {
@@ -111,7 +113,7 @@ FlutterCrossing refine_crossing(const BladeRow& row, AeroCache& aero,
     const double k_next = b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol));
     bool was_ambiguous = false;
     BranchSample next =
-        follow(row, aero, options, k_next, b, c, expected_modes, counters, was_ambiguous);
+        follow(model, aero, options, k_next, b, c, expected_modes, counters, was_ambiguous);
     ++iterations;
     if (was_ambiguous) ++ambiguous;
     a = std::move(b);
@@ -119,7 +121,7 @@ FlutterCrossing refine_crossing(const BladeRow& row, AeroCache& aero,
     b = std::move(next);
     fb = b.mu_bar();
   }
-  FlutterCrossing crossing = from_sample(b);
+  FlutterCrossing crossing = from_sample(model, aero, b);
   crossing.bracket_lo = bracket_lo;
   crossing.bracket_hi = bracket_hi;
   crossing.iterations = iterations;
@@ -133,15 +135,23 @@ FlutterCrossing refine_crossing(const BladeRow& row, AeroCache& aero,
   return crossing;
 }
 
-FlutterCrossing estimate_crossing(const BranchSample& lo, const BranchSample& hi) {
+double estimate_speed(const BranchSample& lo, const BranchSample& hi) {
+  const double f0 = lo.mu_bar(), f1 = hi.mu_bar();
+  const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
+  const double k = lo.k + t * (hi.k - lo.k);
+  return (lo.frequency.nu_bar + t * (hi.frequency.nu_bar - lo.frequency.nu_bar)) / k;
+}
+
+FlutterCrossing estimate_crossing(const SpectralModel& model, AeroCache& aero,
+                                  const BranchSample& lo, const BranchSample& hi) {
   const double f0 = lo.mu_bar(), f1 = hi.mu_bar();
   const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
   const BranchSample& nearer = t <= 0.5 ? lo : hi;
-  FlutterCrossing c = from_sample(nearer);
+  FlutterCrossing c = from_sample(model, aero, nearer);
   c.k = lo.k + t * (hi.k - lo.k);
   c.gamma = lo.gamma + t * (hi.gamma - lo.gamma);
   c.mu_bar = 0.0;
-  c.nu_bar = lo.mode.frequency.nu_bar + t * (hi.mode.frequency.nu_bar - lo.mode.frequency.nu_bar);
+  c.nu_bar = lo.frequency.nu_bar + t * (hi.frequency.nu_bar - lo.frequency.nu_bar);
   c.speed = c.nu_bar / c.k;
   c.bracket_lo = lo.k;
   c.bracket_hi = hi.k;

@@ -4,8 +4,31 @@
 
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/tuned.hpp"
+#include "flutter/spectral_model.hpp"
+#include "solvers/mode_builder.hpp"
 
 namespace bladerow {
+
+namespace {
+constexpr EigenBackend kBackends[] = {EigenBackend::DenseEMatrix, EigenBackend::DensePhysical,
+                                      EigenBackend::Tuned, EigenBackend::Periodic,
+                                      EigenBackend::Automatic};
+
+/// Every mode through the block model of `backend`, least stable first.
+EigenResult block_modes(const BladeRow& row, const AeroTable& table, EigenBackend backend) {
+  EigenStrategy s;
+  s.backend = backend;
+  const auto model = detail::make_spectral_model(row, s);
+  EigenResult result = detail::all_modes(*model, 0.0, table);
+  detail::sort_least_stable_first(result.modes);
+  return result;
+}
+}  // namespace
+
+EigenPath describe_eigen_path(const BladeRow& row, const EigenStrategy& strategy) {
+  const auto model = detail::make_spectral_model(row, strategy);
+  return EigenPath{model->path(), model->groups()};
+}
 
 std::string ToString(EigenBackend backend) {
   switch (backend) {
@@ -15,6 +38,8 @@ std::string ToString(EigenBackend backend) {
       return "dense-physical";
     case EigenBackend::Tuned:
       return "tuned";
+    case EigenBackend::Periodic:
+      return "periodic";
     case EigenBackend::Automatic:
       return "automatic";
   }
@@ -22,31 +47,46 @@ std::string ToString(EigenBackend backend) {
 }
 
 EigenBackend EigenBackendFromString(const std::string& name) {
-  for (EigenBackend b : {EigenBackend::DenseEMatrix, EigenBackend::DensePhysical,
-                         EigenBackend::Tuned, EigenBackend::Automatic}) {
+  for (EigenBackend b : kBackends) {
     if (name == ToString(b)) return b;
   }
   throw std::invalid_argument("EigenBackend: '" + name +
-                              "' is not one of dense-e-matrix, dense-physical, tuned, automatic");
+                              "' is not one of dense-e-matrix, dense-physical, tuned, periodic, "
+                              "automatic");
 }
 
 EigenStrategy make_eigen_strategy(EigenBackend backend) {
+  EigenStrategy s;
+  s.name = ToString(backend);
+  s.backend = backend;
   switch (backend) {
     case EigenBackend::DenseEMatrix:
-      return {ToString(backend), [](const BladeRow& row, const AeroTable& table) {
-                return eigen_e_matrix(row, table);
-              }};
+      s.solve = [](const BladeRow& row, const AeroTable& table) {
+        return eigen_e_matrix(row, table);
+      };
+      return s;
     case EigenBackend::DensePhysical:
-      return {ToString(backend), [](const BladeRow& row, const AeroTable& table) {
-                return eigen_physical(row, table);
-              }};
+      s.solve = [](const BladeRow& row, const AeroTable& table) {
+        return eigen_physical(row, table);
+      };
+      return s;
     case EigenBackend::Tuned:
-      return {ToString(backend),
-              [](const BladeRow& row, const AeroTable& table) { return eigen_tuned(row, table); }};
+      s.solve = [](const BladeRow& row, const AeroTable& table) { return eigen_tuned(row, table); };
+      return s;
+    case EigenBackend::Periodic:
+      s.solve = [](const BladeRow& row, const AeroTable& table) {
+        return block_modes(row, table, EigenBackend::Periodic);
+      };
+      return s;
     case EigenBackend::Automatic:
-      return {ToString(backend), [](const BladeRow& row, const AeroTable& table) {
-                return is_tuned(row) ? eigen_tuned(row, table) : eigen_physical(row, table);
-              }};
+      s.solve = [](const BladeRow& row, const AeroTable& table) {
+        if (is_tuned(row)) return eigen_tuned(row, table);
+        if (detail::mistuning_period(row) < row.size()) {
+          return block_modes(row, table, EigenBackend::Periodic);
+        }
+        return eigen_physical(row, table);
+      };
+      return s;
   }
   throw std::invalid_argument("make_eigen_strategy: unknown EigenBackend");
 }

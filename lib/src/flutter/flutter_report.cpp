@@ -68,7 +68,8 @@ std::string FlutterSummary::BriefReport() const {
 std::string FlutterSummary::FullReport() const {
   std::ostringstream os;
   os << BriefReport() << "\n";
-  os << "Eigen-solver: " << eigen_solver << ", N = " << blades << ", " << range(*this) << "\n";
+  os << "Eigen-solver: " << eigen_solver << " (path " << path << ", " << groups
+     << (groups == 1 ? " block" : " blocks") << "), N = " << blades << ", " << range(*this) << "\n";
   os << "Crossings (" << crossings.size() << ", by speed):\n";
   os << "  branch  direction        k_F            nu_F         V_F/(b omega0)   |mu_bar|  "
         "    dk_F  iter  converged  dominant r (beta deg, |Y_r|)\n";

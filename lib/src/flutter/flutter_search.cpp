@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -51,6 +52,7 @@ namespace {
 
 struct Bracket {
   int branch;
+  int group_size;
   detail::BranchSample lo, hi;  // lower and higher k
 };
 
@@ -83,28 +85,35 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   const int aero_evaluations = aero.evaluations();
   const double aero_seconds = aero.seconds();
   detail::SolveCounters counters;
+  const std::unique_ptr<detail::SpectralModel> model =
+      detail::make_spectral_model(row, options.locus.eigen);
 
   // 1-2. Locus and brackets: a branch whose mu_bar changes class (<= 0 / > 0) over a step.
   std::vector<Bracket> brackets;
-  auto on_step = [&](const detail::ModeSet& higher, const detail::ModeSet& lower) {
+  auto on_step = [&](const detail::ModeSet& higher, const detail::ModeSet& lower,
+                     const std::vector<int>& ids) {
     for (int b = 0; b < higher.size(); ++b) {
-      const bool up = higher.modes[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0;
-      const bool down = lower.modes[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0;
+      const bool up = higher.frequency[static_cast<std::size_t>(b)].mu_bar > 0.0;
+      const bool down = lower.frequency[static_cast<std::size_t>(b)].mu_bar > 0.0;
       if (up != down) {
-        brackets.push_back(Bracket{b, detail::sample_of(lower, b), detail::sample_of(higher, b)});
+        brackets.push_back(Bracket{ids[static_cast<std::size_t>(b)], higher.size(),
+                                   detail::sample_of(lower, b), detail::sample_of(higher, b)});
       }
     }
   };
-  RootLocus locus = detail::trace_locus(row, aero, options.locus, on_step, counters);
+  detail::LocusTrace trace = detail::trace_locus(*model, aero, options.locus, on_step, counters);
+  RootLocus& locus = trace.locus;
 
   FlutterSummary summary;
   summary.k_min = options.locus.k_min;
   summary.k_max = options.locus.k_max;
   summary.blades = row.size();
   summary.branches = locus.branches;
+  summary.groups = model->groups();
   summary.locus_points = static_cast<int>(locus.k.size());
   summary.ambiguous_steps = locus.ambiguous_steps;
   summary.eigen_solver = options.locus.eigen.name;
+  summary.path = model->path();
   for (int b = 0; b < locus.branches; ++b) {
     if (locus.points.back()[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0) {
       summary.unstable_at_k_max.push_back(b);
@@ -118,20 +127,19 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   double lowest_onset_estimate = std::numeric_limits<double>::infinity();
   for (const Bracket& br : brackets) {
     if (direction_of(br) == CrossingDirection::Onset) {
-      lowest_onset_estimate =
-          std::min(lowest_onset_estimate, detail::estimate_crossing(br.lo, br.hi).speed);
+      lowest_onset_estimate = std::min(lowest_onset_estimate, detail::estimate_speed(br.lo, br.hi));
     }
   }
   for (const Bracket& br : brackets) {
     const CrossingDirection direction = direction_of(br);
-    FlutterCrossing crossing = detail::estimate_crossing(br.lo, br.hi);
     // Without refine_all: only onset brackets whose estimate is within 10 % of the lowest.
-    const bool refine = options.refine_all || (direction == CrossingDirection::Onset &&
-                                               crossing.speed <= 1.1 * lowest_onset_estimate);
-    if (refine) {
-      crossing = detail::refine_crossing(row, aero, options.locus, br.lo, br.hi, locus.branches,
-                                         options.mu_tolerance, options.max_iterations, counters);
-    }
+    const bool refine =
+        options.refine_all || (direction == CrossingDirection::Onset &&
+                               detail::estimate_speed(br.lo, br.hi) <= 1.1 * lowest_onset_estimate);
+    FlutterCrossing crossing =
+        refine ? detail::refine_crossing(*model, aero, options.locus, br.lo, br.hi, br.group_size,
+                                         options.mu_tolerance, options.max_iterations, counters)
+               : detail::estimate_crossing(*model, aero, br.lo, br.hi);
     crossing.branch = br.branch;
     crossing.direction = direction;
     crossing.dominant_phases = dominant_phases(crossing.mode, options.dominant_phases);

@@ -7,51 +7,59 @@
 
 namespace bladerow::detail {
 
-ModeSet solve_modes(const BladeRow& row, AeroCache& aero, const EigenStrategy& eigen, double k,
-                    int expected_modes, SolveCounters& counters) {
-  const AeroTable& table = aero.table(k);
-  const auto start = std::chrono::steady_clock::now();
-  EigenResult result = eigen.solve(row, table);
-  counters.eigen_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ++counters.eigen_solves;
-  const int n = static_cast<int>(result.modes.size());
-  if (n == 0 || (expected_modes > 0 && n != expected_modes)) {
+namespace {
+void check_count(const SpectralModel& model, const ModeSet& set, int expected) {
+  const int n = set.size();
+  if (n == 0 || (expected > 0 && n != expected)) {
     std::ostringstream os;
-    os << "eigen strategy '" << eigen.name << "' returned " << n << " modes at k = " << k;
-    if (expected_modes > 0) os << ", expected " << expected_modes << " (as at the first k)";
+    os << "eigen solver '" << model.path() << "' returned " << n << " modes";
+    if (model.groups() > 1) os << " in group " << set.group;
+    os << " at k = " << set.k;
+    if (expected > 0) os << ", expected " << expected << " (as at the first k)";
     throw std::runtime_error(os.str());
   }
-  ModeSet set;
-  set.k = k;
-  const Eigen::Index length = result.modes.front().blades.size();
-  set.vectors.resize(length, n);
-  set.gamma.reserve(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) {
-    const Eigenmode& m = result.modes[static_cast<std::size_t>(j)];
-    const double norm = m.blades.norm();
-    if (m.blades.size() != length || !(norm > 0.0) || !std::isfinite(norm)) {
-      std::ostringstream os;
-      os << "eigen strategy '" << eigen.name << "': mode " << j << " at k = " << k
-         << " has no finite, non-zero blade amplitudes of size " << length;
-      throw std::runtime_error(os.str());
-    }
-    set.gamma.push_back(m.gamma);
-    set.vectors.col(j) = Eigen::Map<const Eigen::VectorXcd>(m.blades.data(), length) / norm;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+std::vector<ModeSet> solve_row(const SpectralModel& model, AeroCache& aero, double k,
+                               const std::vector<int>& expected, SolveCounters& counters) {
+  const AeroTable& table = aero.table(k);
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<ModeSet> sets = model.solve_all(k, table);
+  counters.eigen_seconds += seconds_since(start);
+  ++counters.eigen_solves;
+  for (std::size_t g = 0; g < sets.size(); ++g) {
+    check_count(model, sets[g], expected.empty() ? 0 : expected[g]);
   }
-  set.modes = std::move(result.modes);
+  return sets;
+}
+
+ModeSet solve_group(const SpectralModel& model, AeroCache& aero, int group, double k, int expected,
+                    SolveCounters& counters) {
+  const AeroTable& table = aero.table(k);
+  const auto start = std::chrono::steady_clock::now();
+  ModeSet set = model.solve(group, k, table);
+  counters.eigen_seconds += seconds_since(start);
+  ++counters.eigen_solves;
+  check_count(model, set, expected);
   return set;
 }
 
 ModeSet reorder(ModeSet set, const std::vector<int>& order) {
   ModeSet out;
   out.k = set.k;
+  out.group = set.group;
   out.vectors.resize(set.vectors.rows(), static_cast<Eigen::Index>(order.size()));
   for (std::size_t b = 0; b < order.size(); ++b) {
     const auto j = static_cast<std::size_t>(order[b]);
     out.gamma.push_back(set.gamma[j]);
+    out.frequency.push_back(set.frequency[j]);
+    out.dominant_r.push_back(set.dominant_r[j]);
     out.vectors.col(static_cast<Eigen::Index>(b)) = set.vectors.col(order[b]);
-    out.modes.push_back(std::move(set.modes[j]));
   }
   return out;
 }

@@ -1,35 +1,27 @@
 #pragma once
-// Internal: the eigen-solution of one k in the form the branch tracker consumes.
-#include <Eigen/Core>
-#include <complex>
+// Internal: the per-group eigen-solutions (spectral_model.hpp) in the form the branch tracker
+// consumes, and the running cost counters of one search.
 #include <vector>
 
 #include "bladerow/flutter/aero_cache.hpp"
-#include "bladerow/flutter/eigen_strategy.hpp"
-#include "bladerow/solvers/eigenmode.hpp"
-#include "bladerow/structure/blade_row.hpp"
+#include "flutter/spectral_model.hpp"
 
 namespace bladerow::detail {
 
-struct ModeSet {
-  double k = 0.0;
-  std::vector<std::complex<double>> gamma;  ///< per mode
-  Eigen::MatrixXcd vectors;  ///< column j: mode j's blade amplitudes (N x 2, column-major), unit
-  std::vector<Eigenmode> modes;
-
-  int size() const { return static_cast<int>(gamma.size()); }
-};
-
 /// Running cost counters of one search.
 struct SolveCounters {
-  int eigen_solves = 0;
+  int eigen_solves = 0;  ///< whole-row solves (every group at one k) and single-group solves
   double eigen_seconds = 0.0;
 };
 
-/// Solves at k with the cached table; throws std::runtime_error for an empty result, a mode
-/// without blade amplitudes, or (expected_modes > 0) a mode count other than expected_modes.
-ModeSet solve_modes(const BladeRow& row, AeroCache& aero, const EigenStrategy& eigen, double k,
-                    int expected_modes, SolveCounters& counters);
+/// Every group at k with the cached table; throws std::runtime_error when a group returns no
+/// modes or (expected non-empty) a mode count other than expected[g].
+std::vector<ModeSet> solve_row(const SpectralModel& model, AeroCache& aero, double k,
+                               const std::vector<int>& expected, SolveCounters& counters);
+
+/// One group at k (the refinement's trial points), with the same checks.
+ModeSet solve_group(const SpectralModel& model, AeroCache& aero, int group, double k, int expected,
+                    SolveCounters& counters);
 
 /// The same set with its modes in the order `order` (order[b] = index of branch b's mode).
 ModeSet reorder(ModeSet set, const std::vector<int>& order);

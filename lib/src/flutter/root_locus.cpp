@@ -70,7 +70,8 @@ RootLocus compute_root_locus(const BladeRow& row, AeroCache& aero,
   options.validate();
   row.validate();
   detail::SolveCounters counters;
-  return detail::trace_locus(row, aero, options, nullptr, counters);
+  const auto model = detail::make_spectral_model(row, options.eigen);
+  return detail::trace_locus(*model, aero, options, nullptr, counters).locus;
 }
 
 }  // namespace bladerow

@@ -1,18 +1,34 @@
 #pragma once
 // Internal: the root-locus tracer shared by compute_root_locus and find_flutter.
+//
+// Branches are tracked within each group of the spectral model (spectral_model.hpp): groups
+// are exactly decoupled, so a branch never leaves its group, and matching a group of n modes
+// costs O(n^3) instead of O((N d)^3) for the whole row. The k steps are common to all groups
+// (one aerodynamic table per k); a step is halved when any group's match is ambiguous
+// (branch_tracking.hpp). Global branch ids: at k_max every mode of every group, least stable
+// first (mu_bar descending, then nu_bar descending).
 #include <functional>
+#include <vector>
 
 #include "bladerow/flutter/root_locus.hpp"
 #include "flutter/mode_set.hpp"
 
 namespace bladerow::detail {
 
-/// Called for every accepted step, both sets in branch order, higher k first.
-using StepCallback = std::function<void(const ModeSet& higher_k, const ModeSet& lower_k)>;
+/// Called for every accepted step and every group, both sets in branch order (ids[i] = the
+/// global branch id of mode i), higher k first.
+using StepCallback = std::function<void(const ModeSet& higher_k, const ModeSet& lower_k,
+                                        const std::vector<int>& ids)>;
+
+struct LocusTrace {
+  RootLocus locus;
+  std::vector<std::vector<int>> ids;  ///< ids[g][i]: global branch id of group g's mode i
+  std::vector<int> group_sizes;       ///< modes per group
+};
 
 /// Traces the locus (root_locus.hpp), calling on_step (if set) for every accepted step.
 /// Options and row must be valid. Cost counters accumulate into `counters`.
-RootLocus trace_locus(const BladeRow& row, AeroCache& aero, const RootLocusOptions& options,
-                      const StepCallback& on_step, SolveCounters& counters);
+LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
+                       const StepCallback& on_step, SolveCounters& counters);
 
 }  // namespace bladerow::detail

@@ -12,6 +12,7 @@
 // filled in as eigenmode.hpp states; `waves`, `wave_content` and `dominant_r` are reported in
 // the flutter mode. The order of the modes is irrelevant (the tracker matches them).
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "bladerow/solvers/aero_table.hpp"
@@ -23,23 +24,43 @@ namespace bladerow {
 /// All modes of `row` with the coefficients `table` (one k).
 using EigenSolveFn = std::function<EigenResult(const BladeRow& row, const AeroTable& table)>;
 
+/// The built-in back-ends.
+///  * DenseEMatrix:  eigen_e_matrix (eq. 10-12 literally), O((N d)^3) per k: the reference.
+///  * DensePhysical: the dense eigen-solve of H = D + G A_phys (block-circulant blade
+///                   coordinates, eq. 10'), O((N d)^3) per k.
+///  * Tuned:         the N per-r blocks of d x d (eq. 1); throws for a mistuned row.
+///  * Periodic:      a row whose blades repeat with period P (blade s = blade s mod P, P | N,
+///                   e.g. alternating mistuning P = 2): N/P exact blocks of size P d
+///                   (flutter/spectral_model.hpp derives them); throws when P = N.
+///  * Automatic:     Tuned when the row is tuned, Periodic when its period P is below N, else
+///                   DensePhysical (the same eigenvalues as DenseEMatrix, cheaper assembly).
+/// The root locus and the flutter search track branches within each independent block
+/// (wave r, or the P waves of a periodic block), which is exact: blocks never exchange modes.
+enum class EigenBackend { DenseEMatrix, DensePhysical, Tuned, Periodic, Automatic };
+
 struct EigenStrategy {
   std::string name;    ///< for reports ("dense-e-matrix", "tuned", or the user's name)
   EigenSolveFn solve;  ///< must be set
+  /// Set by make_eigen_strategy: the root locus and the flutter search then run the built-in
+  /// block solvers directly (and never build the N x 2 shapes of every mode). Unset for a
+  /// user's strategy, whose `solve` is called at every k.
+  std::optional<EigenBackend> backend = std::nullopt;
 };
 
-/// The built-in back-ends.
-///  * DenseEMatrix:  eigen_e_matrix (eq. 10-12 literally), O((N d)^3) per k.
-///  * DensePhysical: eigen_physical (block-circulant blade coordinates), O((N d)^3) per k.
-///  * Tuned:         eigen_tuned (N blocks of d x d); throws for a mistuned row.
-///  * Automatic:     Tuned when is_tuned(row), else DensePhysical (the same eigenvalues as
-///                   DenseEMatrix, with a cheaper assembly: no E^{-1} (.) E products).
-enum class EigenBackend { DenseEMatrix, DensePhysical, Tuned, Automatic };
-
-/// "dense-e-matrix", "dense-physical", "tuned", "automatic".
+/// "dense-e-matrix", "dense-physical", "tuned", "periodic", "automatic".
 std::string ToString(EigenBackend backend);
 /// Inverse of ToString; throws std::invalid_argument listing the admissible names.
 EigenBackend EigenBackendFromString(const std::string& name);
+
+/// The path a root locus or a flutter search with `strategy` runs for `row`, without solving:
+/// "tuned", "periodic", "dense-physical", "dense-e-matrix" or the strategy's name, and the
+/// number of independent blocks its branches are tracked in. Throws std::invalid_argument
+/// where make_eigen_strategy's backend does not apply to the row (e.g. Tuned for a mistuned row).
+struct EigenPath {
+  std::string path;
+  int groups = 1;
+};
+EigenPath describe_eigen_path(const BladeRow& row, const EigenStrategy& strategy);
 
 /// The strategy of a built-in back-end (name = ToString(backend)).
 EigenStrategy make_eigen_strategy(EigenBackend backend = EigenBackend::Automatic);

@@ -55,6 +55,14 @@ struct FlutterSummary {
   double k_min = 0.0, k_max = 0.0;  ///< the searched range
   int blades = 0;
   int branches = 0;
+  /// The eigen-solver path that ran: "tuned" (N blocks of d), "periodic" (N/P exact blocks of
+  /// P d, blades repeating with period P), "dense-physical", "dense-e-matrix", or a user
+  /// strategy's name (eigen_strategy.hpp).
+  std::string path;
+  int groups = 1;  ///< independent blocks the branches were tracked in
+  /// Every branch of the row was tracked (all eigenvalues at every k): true for every built-in
+  /// path and for a user strategy that returns every mode.
+  bool all_branches = true;
 
   /// Every crossing found, by flutter speed ascending.
   std::vector<FlutterCrossing> crossings;

@@ -1,0 +1,156 @@
+// The one-group back-ends of spectral_model.hpp: the dense physical eigen-solve and any
+// EigenStrategy's solve function.
+#include <Eigen/Eigenvalues>
+#include <sstream>
+#include <stdexcept>
+
+#include "bladerow/operators/dft_matrix.hpp"
+#include "bladerow/solvers/physical_system.hpp"
+#include "bladerow/structure/dof_model.hpp"
+#include "flutter/spectral_model_impl.hpp"
+#include "solvers/mode_builder.hpp"
+#include "solvers/model_blocks.hpp"
+
+namespace bladerow::detail {
+
+namespace {
+
+using cd = std::complex<double>;
+
+/// argmax_r |Y_r| (norm over the DOFs) of stacked wave amplitudes y (length N d).
+int dominant_wave(const Eigen::Ref<const Eigen::VectorXcd>& y, int blades, int d) {
+  int best = 0;
+  double best_norm = -1.0;
+  for (int r = 0; r < blades; ++r) {
+    const double v = y.segment(static_cast<Eigen::Index>(r) * d, d).squaredNorm();
+    if (v > best_norm) {
+      best_norm = v;
+      best = r;
+    }
+  }
+  return best;
+}
+
+/// X = E Y (eq. 3): Y = E^{-1} X for N x 2 blade amplitudes, one DFT per DOF column.
+Eigen::MatrixXcd waves_of(const Eigen::MatrixXcd& blades) {
+  const int n = static_cast<int>(blades.rows());
+  Eigen::MatrixXcd w(n, n);
+  for (int r = 0; r < n; ++r) {
+    for (int s = 0; s < n; ++s) w(r, s) = std::conj(dft_phase(s, r, n)) / static_cast<double>(n);
+  }
+  return w * blades;
+}
+
+class DensePhysicalModel final : public SpectralModel {
+ public:
+  explicit DensePhysicalModel(const BladeRow& row) : row_(row), d_(dofs_per_blade(row.dof)) {}
+
+  std::string path() const override { return "dense-physical"; }
+  int groups() const override { return 1; }
+  int group_size(int) const override { return row_.size() * d_; }
+
+  ModeSet solve(int group, double k, const AeroTable& table) const override {
+    check_group(group, 1, "dense-physical");
+    const PhysicalSystem system = assemble_physical(row_, table);
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(system.H, true);
+    if (solver.info() != Eigen::Success) {
+      std::ostringstream os;
+      os << "dense-physical: the complex Schur decomposition did not converge at k = " << k;
+      throw std::runtime_error(os.str());
+    }
+    ModeSet set;
+    set.k = k;
+    set.vectors = solver.eigenvectors();
+    for (Eigen::Index j = 0; j < set.vectors.cols(); ++j) {
+      set.vectors.col(j) /= set.vectors.col(j).norm();
+    }
+    const Eigen::MatrixXcd y = to_waves() * set.vectors;
+    for (Eigen::Index j = 0; j < set.vectors.cols(); ++j) {
+      const cd g = solver.eigenvalues()(j);
+      set.gamma.push_back(g);
+      set.frequency.push_back(frequency_from_gamma(g));
+      set.dominant_r.push_back(dominant_wave(y.col(j), row_.size(), d_));
+    }
+    return set;
+  }
+
+  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
+    check_group(group, 1, "dense-physical");
+    return make_eigenmode(gamma, unstack(x, row_.size(), row_.dof),
+                          unstack(to_waves() * x, row_.size(), row_.dof));
+  }
+
+ private:
+  /// E^{-1} (eq. 3-4), (N d) x (N d), built on first use (the size of H itself).
+  const Eigen::MatrixXcd& to_waves() const {
+    if (to_waves_.size() == 0) to_waves_ = dft_matrix_inverse(row_.size(), d_);
+    return to_waves_;
+  }
+
+  BladeRow row_;
+  int d_;
+  mutable Eigen::MatrixXcd to_waves_;
+};
+
+class StrategyModel final : public SpectralModel {
+ public:
+  StrategyModel(const BladeRow& row, const EigenStrategy& strategy)
+      : row_(row), strategy_(strategy) {}
+
+  std::string path() const override { return strategy_.name; }
+  int groups() const override { return 1; }
+  int group_size(int) const override { return -1; }  // whatever the strategy returns
+
+  ModeSet solve(int group, double k, const AeroTable& table) const override {
+    check_group(group, 1, strategy_.name.c_str());
+    EigenResult result = strategy_.solve(row_, table);
+    const int n = static_cast<int>(result.modes.size());
+    if (n == 0) {
+      std::ostringstream os;
+      os << "eigen strategy '" << strategy_.name << "' returned no modes at k = " << k;
+      throw std::runtime_error(os.str());
+    }
+    ModeSet set;
+    set.k = k;
+    const Eigen::Index length = result.modes.front().blades.size();
+    set.vectors.resize(length, n);
+    for (int j = 0; j < n; ++j) {
+      const Eigenmode& m = result.modes[static_cast<std::size_t>(j)];
+      const double norm = m.blades.norm();
+      if (m.blades.size() != length || !(norm > 0.0) || !std::isfinite(norm)) {
+        std::ostringstream os;
+        os << "eigen strategy '" << strategy_.name << "': mode " << j << " at k = " << k
+           << " has no finite, non-zero blade amplitudes of size " << length;
+        throw std::runtime_error(os.str());
+      }
+      set.gamma.push_back(m.gamma);
+      set.frequency.push_back(frequency_from_gamma(m.gamma));
+      set.dominant_r.push_back(m.dominant_r);
+      set.vectors.col(j) = Eigen::Map<const Eigen::VectorXcd>(m.blades.data(), length) / norm;
+    }
+    return set;
+  }
+
+  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
+    check_group(group, 1, strategy_.name.c_str());
+    const Eigen::MatrixXcd blades = Eigen::Map<const Eigen::MatrixXcd>(x.data(), row_.size(), 2);
+    return make_eigenmode(gamma, blades, waves_of(blades));
+  }
+
+ private:
+  BladeRow row_;
+  EigenStrategy strategy_;
+};
+
+}  // namespace
+
+std::unique_ptr<SpectralModel> make_dense_physical_model(const BladeRow& row) {
+  return std::make_unique<DensePhysicalModel>(row);
+}
+
+std::unique_ptr<SpectralModel> make_strategy_model(const BladeRow& row,
+                                                   const EigenStrategy& strategy) {
+  return std::make_unique<StrategyModel>(row, strategy);
+}
+
+}  // namespace bladerow::detail

@@ -1,0 +1,239 @@
+// The block paths of the root locus and the flutter search (flutter/spectral_model.hpp: tuned
+// per-r blocks, periodic rows in N/P blocks of P d) against the dense E-matrix reference of
+// eq. (10)-(12): the same eigenvalues (as sets), modes that satisfy the dense physical
+// equations, and flutter searches that return the same V_F and k_F.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "bladerow/aero/whitehead.hpp"
+#include "bladerow/flutter/flutter_search.hpp"
+#include "bladerow/operators/dft_matrix.hpp"
+#include "bladerow/solvers/eigen_solve.hpp"
+#include "bladerow/solvers/physical_system.hpp"
+#include "bladerow/structure/mistuning.hpp"
+#include "flutter/rotor12_case.hpp"
+#include "flutter/spectral_model.hpp"
+
+namespace bladerow {
+namespace {
+
+namespace r12 = detail::rotor12;
+using cd = std::complex<double>;
+
+enum class Pattern { Tuned, Alternating, PeriodThree, AlternatingAxis, Random, Rogue };
+
+std::string name_of(Pattern p) {
+  switch (p) {
+    case Pattern::Tuned:
+      return "Tuned";
+    case Pattern::Alternating:
+      return "Alternating";
+    case Pattern::PeriodThree:
+      return "PeriodThree";
+    case Pattern::AlternatingAxis:
+      return "AlternatingAxis";
+    case Pattern::Random:
+      return "Random";
+    case Pattern::Rogue:
+      return "Rogue";
+  }
+  return "?";
+}
+
+/// A Rotor-12 blade row of N blades with the pattern's mistuning of omega_alpha (or of a).
+BladeRow make_row(int n, Pattern pattern, DofModel dof, double zeta) {
+  BladeRow row = make_tuned_row(n, r12::blade(0.0, r12::kOmegaHRatio, zeta), dof);
+  std::vector<double> dev(static_cast<std::size_t>(n), 0.0);
+  switch (pattern) {
+    case Pattern::Tuned:
+      return row;
+    case Pattern::Alternating:
+      return apply_deviations(row, BladeField::OmegaAlpha, alternating_deviations(n, 0.02));
+    case Pattern::PeriodThree:
+      for (int s = 0; s < n; ++s) dev[static_cast<std::size_t>(s)] = 0.01 * (s % 3) - 0.01;
+      return apply_deviations(row, BladeField::OmegaAlpha, dev);
+    case Pattern::AlternatingAxis:
+      for (int s = 0; s < n; ++s) dev[static_cast<std::size_t>(s)] = s % 2 ? 0.05 : -0.05;
+      return apply_deviations(row, BladeField::ElasticAxis, dev, MistuningScale::Absolute);
+    case Pattern::Random:
+      return apply_deviations(row, BladeField::OmegaAlpha, random_normal_deviations(n, 0.01, 11));
+    case Pattern::Rogue:
+      return apply_deviations(row, BladeField::OmegaAlpha, rogue_blade_deviations(n, 1, 0.03));
+  }
+  return row;
+}
+
+AeroTable table_at(int n, double k) {
+  AeroTable t;
+  t.elastic_axis = 0.0;
+  t.per_r = cascade_coefficients_all(r12::geometry(), k, n, 0.0);
+  return t;
+}
+
+std::vector<cd> gammas(const EigenResult& r) {
+  std::vector<cd> g;
+  for (const Eigenmode& m : r.modes) g.push_back(m.gamma);
+  return g;
+}
+
+/// max over the reference eigenvalues of the distance to the nearest unused one of `got`,
+/// relative to max |gamma|; +inf when the counts differ.
+double set_distance(const std::vector<cd>& reference, std::vector<cd> got) {
+  if (reference.size() != got.size()) return INFINITY;
+  double scale = 0.0;
+  for (cd g : reference) scale = std::max(scale, std::abs(g));
+  double worst = 0.0;
+  for (cd g : reference) {
+    std::size_t best = 0;
+    for (std::size_t j = 1; j < got.size(); ++j) {
+      if (std::abs(got[j] - g) < std::abs(got[best] - g)) best = j;
+    }
+    worst = std::max(worst, std::abs(got[best] - g) / scale);
+    got.erase(got.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return worst;
+}
+
+struct SpectrumCase {
+  int blades;
+  Pattern pattern;
+  DofModel dof;
+};
+
+class BlockSpectrum : public ::testing::TestWithParam<SpectrumCase> {};
+
+TEST_P(BlockSpectrum, EqualsTheEMatrixEigenvaluesAndModesSolveThePhysicalSystem) {
+  const SpectrumCase c = GetParam();
+  const BladeRow row = make_row(c.blades, c.pattern, c.dof, 0.002);
+  const AeroTable table = table_at(c.blades, 0.8);
+  const EigenResult reference = eigen_e_matrix(row, table);
+  const auto model = detail::make_spectral_model(row, make_eigen_strategy(EigenBackend::Automatic));
+  const EigenResult blocks = detail::all_modes(*model, 0.8, table);
+  const double dist = set_distance(gammas(reference), gammas(blocks));
+  EXPECT_LE(dist, 1e-11) << model->path();
+
+  // Every block mode solves (H - gamma I) x = 0 of the dense physical form (eq. 10').
+  const PhysicalSystem system = assemble_physical(row, table);
+  const int d = dofs_per_blade(c.dof);
+  const double h_norm = system.H.norm();
+  for (const Eigenmode& m : blocks.modes) {
+    Eigen::VectorXcd x(c.blades * d);
+    for (int s = 0; s < c.blades; ++s) {
+      for (int j = 0; j < d; ++j) x(s * d + j) = m.blades(s, full_dof_index(c.dof, j));
+    }
+    const double residual = (system.H * x - m.gamma * x).norm() / (h_norm * x.norm());
+    ASSERT_LE(residual, 1e-12) << model->path();
+    EXPECT_NEAR(m.blades.cwiseAbs().maxCoeff(), 1.0, 1e-12);
+    // Waves: X = E Y (eq. 3), checked on blade 0 and the last blade.
+    for (int s : {0, c.blades - 1}) {
+      Eigen::RowVector2cd sum = Eigen::RowVector2cd::Zero();
+      for (int r = 0; r < c.blades; ++r) sum += dft_phase(s, r, c.blades) * m.waves.row(r);
+      EXPECT_LE((sum - m.blades.row(s)).norm(), 1e-12);
+    }
+  }
+  const int period = detail::mistuning_period(row);
+  EXPECT_EQ(model->groups(), period < c.blades ? c.blades / period : 1);
+}
+
+std::vector<SpectrumCase> spectrum_cases() {
+  std::vector<SpectrumCase> out;
+  for (DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly, DofModel::BendingOnly}) {
+    for (int n : {2, 3, 4, 6, 12}) {
+      for (Pattern p : {Pattern::Tuned, Pattern::Alternating, Pattern::PeriodThree,
+                        Pattern::AlternatingAxis, Pattern::Random}) {
+        if ((p == Pattern::Alternating || p == Pattern::AlternatingAxis) && n % 2 != 0) continue;
+        if (p == Pattern::PeriodThree && n % 3 != 0) continue;
+        out.push_back({n, p, dof});
+      }
+    }
+  }
+  out.push_back({56, Pattern::Alternating, DofModel::Coupled});
+  out.push_back({56, Pattern::AlternatingAxis, DofModel::Coupled});
+  return out;
+}
+
+std::string dof_name(DofModel d) {
+  return d == DofModel::Coupled ? "Coupled" : d == DofModel::TorsionOnly ? "Torsion" : "Bending";
+}
+
+INSTANTIATE_TEST_SUITE_P(Rows, BlockSpectrum, ::testing::ValuesIn(spectrum_cases()),
+                         [](const ::testing::TestParamInfo<SpectrumCase>& info) {
+                           return "N" + std::to_string(info.param.blades) +
+                                  name_of(info.param.pattern) + dof_name(info.param.dof);
+                         });
+
+TEST(BlockSpectrum, PeriodDetection) {
+  EXPECT_EQ(detail::mistuning_period(make_row(12, Pattern::Tuned, DofModel::Coupled, 0.0)), 1);
+  EXPECT_EQ(detail::mistuning_period(make_row(12, Pattern::Alternating, DofModel::Coupled, 0.0)),
+            2);
+  EXPECT_EQ(detail::mistuning_period(make_row(12, Pattern::PeriodThree, DofModel::Coupled, 0.0)),
+            3);
+  EXPECT_EQ(detail::mistuning_period(make_row(12, Pattern::Rogue, DofModel::Coupled, 0.0)), 12);
+  // Forced paths that do not apply are misuse.
+  const BladeRow rogue = make_row(12, Pattern::Rogue, DofModel::Coupled, 0.0);
+  EXPECT_THROW(detail::make_spectral_model(rogue, make_eigen_strategy(EigenBackend::Periodic)),
+               std::invalid_argument);
+  EXPECT_THROW(detail::make_spectral_model(rogue, make_eigen_strategy(EigenBackend::Tuned)),
+               std::invalid_argument);
+}
+
+// Flutter searches: Automatic (tuned / periodic / dense physical, tracked per block) against
+// the dense E-matrix search tracking every branch of the row at once.
+struct SearchCase {
+  int blades;
+  Pattern pattern;
+  DofModel dof;
+  double zeta;
+};
+
+class AutomaticSearch : public ::testing::TestWithParam<SearchCase> {};
+
+TEST_P(AutomaticSearch, EqualsTheDenseEMatrixSearch) {
+  const SearchCase c = GetParam();
+  const BladeRow row = make_row(c.blades, c.pattern, c.dof, c.zeta);
+  AeroCache aero(r12::geometry(), c.blades, 0.0);
+  FlutterOptions o;
+  // The dense E-matrix reference costs O((N d)^3) per k: a narrower range for the largest row.
+  const bool large = c.blades > 60;
+  o.locus.k_min = large ? 0.8 : 0.3;
+  o.locus.k_max = large ? 1.3 : 1.6;
+  o.locus.k_points = large ? 4 : 10;
+  o.mu_tolerance = 1e-13;
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DenseEMatrix);
+  const FlutterSummary dense = find_flutter(row, aero, o);
+  o.locus.eigen = make_eigen_strategy(EigenBackend::Automatic);
+  const FlutterSummary fast = find_flutter(row, aero, o);
+  ASSERT_EQ(fast.status, dense.status) << fast.FullReport() << dense.FullReport();
+  EXPECT_EQ(dense.path, "dense-e-matrix");
+  const int period = detail::mistuning_period(row);
+  EXPECT_EQ(fast.path, period == 1 ? "tuned" : period < c.blades ? "periodic" : "dense-physical");
+  ASSERT_TRUE(dense.critical() != nullptr || fast.critical() == nullptr);
+  if (!dense.critical()) return;
+  ASSERT_NE(fast.critical(), nullptr);
+  EXPECT_NEAR(fast.critical()->speed / dense.critical()->speed, 1.0, 1e-8) << fast.FullReport();
+  EXPECT_NEAR(fast.critical()->k / dense.critical()->k, 1.0, 1e-8);
+  EXPECT_NEAR(fast.critical()->nu_bar / dense.critical()->nu_bar, 1.0, 1e-8);
+  RecordProperty("V_F", std::to_string(fast.critical()->speed));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rows, AutomaticSearch,
+    ::testing::Values(SearchCase{2, Pattern::Alternating, DofModel::Coupled, 0.0},
+                      SearchCase{3, Pattern::Random, DofModel::Coupled, 0.002},
+                      SearchCase{7, Pattern::Rogue, DofModel::TorsionOnly, 0.0},
+                      SearchCase{7, Pattern::Tuned, DofModel::Coupled, 0.002},
+                      SearchCase{12, Pattern::PeriodThree, DofModel::Coupled, 0.0},
+                      SearchCase{12, Pattern::AlternatingAxis, DofModel::TorsionOnly, 0.002},
+                      SearchCase{56, Pattern::Alternating, DofModel::TorsionOnly, 0.0},
+                      SearchCase{56, Pattern::Tuned, DofModel::TorsionOnly, 0.002},
+                      SearchCase{97, Pattern::Tuned, DofModel::TorsionOnly, 0.0}),
+    [](const ::testing::TestParamInfo<SearchCase>& info) {
+      return "N" + std::to_string(info.param.blades) + name_of(info.param.pattern) +
+             dof_name(info.param.dof) + (info.param.zeta > 0.0 ? "Damped" : "Undamped");
+    });
+
+}  // namespace
+}  // namespace bladerow
