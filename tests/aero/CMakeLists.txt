@@ -5,4 +5,5 @@ bladerow_add_test(test_aero
   test_cascade_properties.cpp
   test_convergence.cpp
   test_bad_input.cpp
-  test_fast_path.cpp)
+  test_fast_path.cpp
+  test_aero_interpolant.cpp)
