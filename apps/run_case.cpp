@@ -243,7 +243,7 @@ void run_rootlocus(const RunSpec& run, const BladeRow& row, FlutterEngine& engin
   j.value("k_values", static_cast<long>(locus.k.size())).value("branches", locus.branches);
   j.value("eigen_solves", locus.eigen_solves);
   j.value("mode_column", "branch index (tracked from k_max down, continuous in k)");
-  j.value("solver", FlutterEngine::eigen_solver_name(run.solver, row));
+  j.value("solver", locus.path).value("blocks", locus.groups);
   j.value("tracking", FlutterEngine::backend_name());
   j.begin_array("tables").value("", "eigenvalues.csv").end_array();
   j.end_object();
@@ -324,7 +324,7 @@ void run_flutter(const RunSpec& run, const BladeRow& row, FlutterEngine& engine,
   j.begin_object("flutter");
   range_json(j, run.flutter->range);
   outcome_json(j, o);
-  j.value("solver", FlutterEngine::eigen_solver_name(run.solver, row));
+  j.value("solver", o.path).value("blocks", o.groups);
   j.value("search", FlutterEngine::backend_name());
   j.begin_array("tables")
       .value("", "flutter.csv")
@@ -349,8 +349,8 @@ void run_sweep(const RunSpec& run, FlutterEngine& engine, const std::string& dir
     progress.stage(prefix(run) + "sweep " + name + " = " + format_double(v) + " (" +
                    std::to_string(i + 1) + "/" + std::to_string(sweep.values.size()) + ")");
     const BladeRow row = sweep_row(run, sweep.parameter, v);
-    solver = FlutterEngine::eigen_solver_name(run.solver, row);
     const FlutterOutcome o = engine.flutter(row, sweep.range);
+    solver = o.path;
     tables.add(name, v, o);
     j.begin_object();
     j.value("value", v);
