@@ -89,6 +89,24 @@ void BM_SweepKrylov(benchmark::State& state) {
   }
 }
 
+void BM_SweepSchur(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = random_row(n);
+  const AeroTable& t = table(n);
+  const std::vector<double> w = ratios(500);
+  FastOptions o;
+  o.solver = SolverChoice::Schur;
+  std::vector<ForcedResponse> out;
+  for (auto _ : state) {
+    out = fast_sweep(row, t, kWake, w, o);
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["N"] = n;
+  const std::vector<ForcedResponse> dense =
+      sweep_response(assemble_system(row, t, Formulation::Physical), kWake, w);
+  state.counters["error_vs_dense"] = worst_error(out, dense);
+}
+
 void BM_SweepDense(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int points = static_cast<int>(state.range(1));
@@ -118,6 +136,7 @@ BENCHMARK(BM_SweepKrylov)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+BENCHMARK(BM_SweepSchur)->Arg(56)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepDense)->Args({56, 500})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepDense)->Args({1024, 5})->Iterations(1)->Unit(benchmark::kMillisecond);
 

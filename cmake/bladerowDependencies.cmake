@@ -1,5 +1,6 @@
-# Private link dependencies of the fast solvers (lib/src/fast/): FFTW3, SuiteSparse KLU and
-# ARPACK-NG, as IMPORTED targets bladerow_dep::{fftw3,klu,arpack}, and Threads::Threads. Included by lib/CMakeLists.txt
+# Private link dependencies: FFTW3, SuiteSparse KLU and ARPACK-NG for the fast solvers
+# (lib/src/fast/), OpenBLAS's LAPACK for the dense eigen-solves (lib/src/linalg/), as IMPORTED
+# targets bladerow_dep::{fftw3,klu,arpack,lapack}, and Threads::Threads. Included by lib/CMakeLists.txt
 # for the build and by the installed bladerowConfig.cmake, so that a consumer of the STATIC
 # library can resolve the $<LINK_ONLY:...> entries of the exported link interface. None of
 # these headers is reachable from lib/include/bladerow/ (they stay PRIVATE).
@@ -17,7 +18,8 @@ function(_bladerow_import_library target header suffix)
     find_library(BLADEROW_${id}_${name}_LIBRARY ${name})
     if(NOT BLADEROW_${id}_${name}_LIBRARY)
       message(FATAL_ERROR "bladerow: library '${name}' not found (needed for ${target}); "
-                          "on Debian: apt-get install libfftw3-dev libsuitesparse-dev libarpack2-dev")
+                          "on Debian: apt-get install libfftw3-dev libsuitesparse-dev libarpack2-dev "
+                          "libopenblas-serial-dev")
     endif()
     list(APPEND libs ${BLADEROW_${id}_${name}_LIBRARY})
   endforeach()
@@ -35,3 +37,20 @@ _bladerow_import_library(bladerow_dep::fftw3 fftw3.h "" fftw3)
 find_package(Threads REQUIRED)
 _bladerow_import_library(bladerow_dep::klu klu.h suitesparse klu btf amd colamd suitesparseconfig)
 _bladerow_import_library(bladerow_dep::arpack arpack.h arpack arpack)
+
+# LAPACK (zgeev, zgees) from OpenBLAS, called through Fortran prototypes declared in
+# lib/src/linalg/lapack.hpp (no header needed). The serial flavour is looked for first
+# (Debian: libopenblas-serial-dev puts it in <libdir>/openblas-serial/): bladerow runs its own
+# threads, so a threaded BLAS would oversubscribe the cores. Any libopenblas is accepted
+# otherwise (then set OPENBLAS_NUM_THREADS=1). Hint: -DBLADEROW_OPENBLAS_LIBRARY=/path/libopenblas.so
+if(NOT TARGET bladerow_dep::lapack)
+  # PATH_SUFFIXES are tried before each search directory itself.
+  find_library(BLADEROW_OPENBLAS_LIBRARY openblas PATH_SUFFIXES openblas-serial)
+  if(NOT BLADEROW_OPENBLAS_LIBRARY)
+    message(FATAL_ERROR "bladerow: library 'openblas' not found (LAPACK for the dense eigen-solves); "
+                        "on Debian: apt-get install libopenblas-serial-dev")
+  endif()
+  add_library(bladerow_dep::lapack INTERFACE IMPORTED)
+  set_target_properties(bladerow_dep::lapack PROPERTIES
+    INTERFACE_LINK_LIBRARIES "${BLADEROW_OPENBLAS_LIBRARY}")
+endif()

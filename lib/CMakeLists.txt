@@ -9,9 +9,10 @@ target_include_directories(bladerow
          $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(bladerow PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:bladerow_warnings>)
-# The fast solvers (src/fast/) use FFTW, SuiteSparse KLU and ARPACK, all PRIVATE
-# (cmake/bladerowDependencies.cmake, also installed for consumers of the static library).
+# The fast solvers (src/fast/) use FFTW, SuiteSparse KLU and ARPACK, the dense eigen-solves
+# (src/linalg/) OpenBLAS's LAPACK, all PRIVATE (cmake/bladerowDependencies.cmake, also installed
+# for consumers of the static library).
 include(${PROJECT_SOURCE_DIR}/cmake/bladerowDependencies.cmake)
 target_link_libraries(bladerow PRIVATE bladerow_dep::fftw3 bladerow_dep::klu bladerow_dep::arpack
-                                       Threads::Threads)
+                                       bladerow_dep::lapack Threads::Threads)
 set_target_properties(bladerow PROPERTIES POSITION_INDEPENDENT_CODE ON)

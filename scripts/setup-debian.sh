@@ -8,8 +8,11 @@ set -euo pipefail
 packages=(
   # build
   cmake g++ make pkg-config
-  # library dependencies (Eigen public; SuiteSparse, FFTW, ARPACK private)
-  libeigen3-dev libsuitesparse-dev libfftw3-dev libarpack2-dev libtomlplusplus-dev
+  # library dependencies (Eigen public; SuiteSparse, FFTW, ARPACK, OpenBLAS private). The serial
+  # OpenBLAS (bladerow runs its own threads) also becomes, by update-alternatives, the
+  # libblas.so.3 / liblapack.so.3 that ARPACK loads.
+  libeigen3-dev libsuitesparse-dev libfftw3-dev libarpack2-dev libopenblas-serial-dev
+  libtomlplusplus-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # plots and reference-data generators

@@ -42,6 +42,37 @@ INSTANTIATE_TEST_SUITE_P(Rows, SchurSweepFast,
                                                                     Kind::ExplicitList})),
                          fasttest::CaseName());
 
+// Long sweeps cross the implementation's frequency chunks (64) and row blocks (16): sizes
+// N d = 13, 97 and 112 (partial and whole blocks), 150 frequencies (two whole chunks and a
+// partial one), every frequency against the dense physical LU.
+TEST(SchurSweepFast, LongSweepAcrossChunksAndBlocksMatchesDenseLU) {
+  struct Size {
+    int n;
+    DofModel dof;
+  };
+  for (const Size& z : {Size{13, DofModel::BendingOnly}, Size{97, DofModel::TorsionOnly},
+                        Size{56, DofModel::Coupled}}) {
+    const BladeRow row = fasttest::make_row(z.n, z.dof, Kind::Random, true);
+    const AeroTable table = fasttest::decaying_table(z.n, 900 + z.n, 0.0);
+    const SchurSweep sweep(row, table);
+    const AeroelasticSystem dense = assemble_system(row, table, Formulation::Physical);
+    std::vector<double> ratios;
+    for (int i = 0; i < 150; ++i) ratios.push_back(0.5 + 0.006 * i);
+    const WakeExcitation wake{z.n / 4, cd(0.5, -1.0)};
+    const std::vector<ForcedResponse> fast = sweep.sweep(wake, ratios);
+    const std::vector<ForcedResponse> reference = sweep_response(dense, wake, ratios);
+    ASSERT_EQ(fast.size(), ratios.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < ratios.size(); ++i) {
+      EXPECT_EQ(fast[i].omega_ratio, ratios[i]);
+      worst = std::max(worst, fasttest::rel_diff(fast[i].blades, reference[i].blades));
+      worst = std::max(worst, fasttest::rel_diff(fast[i].waves, reference[i].waves));
+    }
+    EXPECT_LE(worst, 1e-10) << "N = " << z.n;
+    RecordProperty("worst_relative_difference_N" + std::to_string(z.n), fasttest::sci(worst));
+  }
+}
+
 TEST(SchurSweepFast, UndampedExactResonanceIsSingular) {
   // No aerodynamics and no damping: gamma = 1/omega_alpha^2 exactly at omega/omega0 = 1.
   const int n = 4;
@@ -52,6 +83,11 @@ TEST(SchurSweepFast, UndampedExactResonanceIsSingular) {
   const SchurSweep sweep(row, table);
   EXPECT_THROW(sweep.response(WakeExcitation{1, 1.0}, 1.0), SingularSystemError);
   EXPECT_NO_THROW(sweep.response(WakeExcitation{1, 1.0}, 1.01));
+  // The resonance as the 101st of 130 frequencies (in the second chunk) is found as well.
+  std::vector<double> ratios;
+  for (int i = 0; i < 130; ++i) ratios.push_back(0.5 + 0.005 * i);
+  ASSERT_EQ(ratios[100], 1.0);
+  EXPECT_THROW(sweep.sweep(WakeExcitation{1, 1.0}, ratios), SingularSystemError);
 }
 
 }  // namespace

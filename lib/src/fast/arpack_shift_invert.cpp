@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "linalg/lapack.hpp"
+
 // ARPACK-NG's ISO-C-binding entry points (arpack/arpack.h), declared here with
 // std::complex<double>, which has the layout of C's double _Complex (both passed as two SSE
 // eightbytes by value on x86-64 SysV), so that no C99 _Complex type enters C++ code.
@@ -56,8 +58,11 @@ ArpackResult arpack_shift_invert(
   iparam[6] = 3;             // shift-invert mode
   ArpackResult out;
   for (;;) {
-    znaupd_c(&ido, "I", n, "LM", nev, tolerance, resid.data(), ncv, v.data(), n, iparam, ipntr,
-             workd.data(), workl.data(), lworkl, rwork.data(), &info);
+    {
+      const auto blas = lapack_lock();  // ARPACK calls BLAS / LAPACK (OpenBLAS, lapack.hpp)
+      znaupd_c(&ido, "I", n, "LM", nev, tolerance, resid.data(), ncv, v.data(), n, iparam, ipntr,
+               workd.data(), workl.data(), lworkl, rwork.data(), &info);
+    }
     if (ido == -1 || ido == 1) {
       op(workd.data() + ipntr[0] - 1, workd.data() + ipntr[1] - 1);
       ++out.operator_applications;
@@ -78,9 +83,12 @@ ArpackResult arpack_shift_invert(
   std::vector<cd> z(static_cast<std::size_t>(n) * nev);
   std::vector<cd> workev(2 * static_cast<std::size_t>(ncv));
   int info_e = 0;
-  zneupd_c(1, "A", select.data(), d.data(), z.data(), n, sigma, workev.data(), "I", n, "LM", nev,
-           tolerance, resid.data(), ncv, v.data(), n, iparam, ipntr, workd.data(), workl.data(),
-           lworkl, rwork.data(), &info_e);
+  {
+    const auto blas = lapack_lock();
+    zneupd_c(1, "A", select.data(), d.data(), z.data(), n, sigma, workev.data(), "I", n, "LM", nev,
+             tolerance, resid.data(), ncv, v.data(), n, iparam, ipntr, workd.data(), workl.data(),
+             lworkl, rwork.data(), &info_e);
+  }
   if (info_e == -14) return out;  // no Ritz value accurate enough (as above)
   if (info_e != 0) {
     throw std::runtime_error("ARPACK zneupd failed with info = " + std::to_string(info_e));

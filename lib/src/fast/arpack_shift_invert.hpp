@@ -2,7 +2,9 @@
 // Internal: ARPACK-NG's complex implicitly restarted Arnoldi (znaupd/zneupd) in shift-invert
 // mode (mode 3, bmat = 'I', which = 'LM'): the nev eigenvalues of H nearest sigma, from the
 // largest-magnitude eigenvalues 1/(gamma - sigma) of OP = (H - sigma I)^{-1}, given only
-// y = OP x. ARPACK keeps state in Fortran SAVE variables, so calls are serialised by a mutex.
+// y = OP x. ARPACK keeps state in Fortran SAVE variables, so calls are serialised by a mutex;
+// its own BLAS / LAPACK calls (inside znaupd / zneupd, not the operator) also hold
+// lapack_lock() (linalg/lapack.hpp).
 #include <Eigen/Core>
 #include <complex>
 #include <functional>

@@ -15,6 +15,7 @@
 #include "bladerow/structure/random_normal.hpp"
 #include "fast/arpack_shift_invert.hpp"
 #include "fast/wave_output.hpp"
+#include "linalg/dense_eigen.hpp"
 #include "solvers/mode_builder.hpp"
 #include "solvers/model_blocks.hpp"
 
@@ -263,11 +264,9 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
     Eigen::MatrixXcd h = model.to_dense(0.0);
     for (int i = 0; i < n; ++i)
       h.row(i) /= model.blade(i / model.dofs()).stiffness(i % model.dofs());
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(h, true);
-    if (es.info() != Eigen::Success) {
-      throw std::runtime_error("least_stable_eigen: dense eigen-solve did not converge");
-    }
-    for (int j = 0; j < n; ++j) pairs.push_back({es.eigenvalues()(j), es.eigenvectors().col(j)});
+    const detail::DenseEigenDecomposition es =
+        detail::dense_eigen(h, detail::EigenvectorSides::Right);
+    for (int j = 0; j < n; ++j) pairs.push_back({es.values(j), es.right.col(j)});
     std::stable_sort(pairs.begin(), pairs.end(), by_stability);
     s.inclusion_radius = 0.0;
     s.mu_bar_bound = -std::numeric_limits<double>::infinity();

@@ -1,6 +1,6 @@
 #include "bladerow/fast/schur_sweep.hpp"
 
-#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -8,6 +8,8 @@
 #include "bladerow/operators/singular_system_error.hpp"
 #include "bladerow/solvers/complex_frequency.hpp"
 #include "fast/wave_output.hpp"
+#include "linalg/complex_schur.hpp"
+#include "linalg/dense_product.hpp"
 #include "solvers/model_blocks.hpp"
 
 namespace bladerow {
@@ -23,13 +25,18 @@ SchurSweep::SchurSweep(const BladeRow& row, const AeroTable& table)
     h.row(i) /= model_.blade(static_cast<int>(i / d)).stiffness(i % d);
   }
   h_norm_ = h.cwiseAbs().colwise().sum().maxCoeff();
-  Eigen::ComplexSchur<Eigen::MatrixXcd> schur(h, /*computeU=*/true);
-  if (schur.info() != Eigen::Success) {
-    throw std::runtime_error("SchurSweep: the complex Schur iteration did not converge");
-  }
-  t_ = schur.matrixT();
-  u_ = schur.matrixU();
+  detail::ComplexSchurForm schur = detail::complex_schur(h);
+  t_ = std::move(schur.t);
+  u_ = std::move(schur.u);
 }
+
+namespace {
+// Frequencies per chunk of the sweep: the chunk's Y and X (N d x 64) stay in cache and below
+// malloc's mmap threshold at N d ~ 100, so no page faults per sweep.
+constexpr Eigen::Index kFrequencyChunk = 64;
+// Rows per diagonal block of the back substitution.
+constexpr Eigen::Index kRowBlock = 16;
+}  // namespace
 
 std::vector<ForcedResponse> SchurSweep::sweep(const WakeExcitation& excitation,
                                               const std::vector<double>& omega_ratios) const {
@@ -43,35 +50,53 @@ std::vector<ForcedResponse> SchurSweep::sweep(const WakeExcitation& excitation,
   for (Eigen::Index f = 0; f < nf; ++f) {
     gammas(f) = gamma_from_omega_ratio(omega_ratios[static_cast<std::size_t>(f)]);
   }
-  // Back substitution (T - gamma_f I) y_f = c for every frequency at once, column by column
-  // of T: y_jf /= (T_jj - gamma_f), then the rank-one update Y(0:j, :) -= T(0:j, j) Y(j, :).
-  Eigen::MatrixXcd y = c.replicate(1, nf);
   const double tiny = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * h_norm_;
-  for (Eigen::Index j = n - 1; j >= 0; --j) {
-    for (Eigen::Index f = 0; f < nf; ++f) {
-      const cd pivot = t_(j, j) - gammas(f);
-      if (!(std::norm(pivot) > tiny * tiny)) {
-        std::ostringstream os;
-        os.precision(17);
-        os << "singular system: H - gamma I is singular to working precision at gamma = "
-           << gammas(f).real() << " (omega/omega0 = " << omega_ratios[static_cast<std::size_t>(f)]
-           << "): an undamped resonance";
-        throw SingularSystemError(os.str());
-      }
-      y(j, f) /= pivot;
-    }
-    if (j > 0) y.topRows(j).noalias() -= t_.col(j).head(j) * y.row(j);
-  }
-  const Eigen::MatrixXcd x = u_ * y;  // one product for every frequency
+  const auto singular = [&](Eigen::Index f) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "singular system: H - gamma I is singular to working precision at gamma = "
+       << gammas(f).real() << " (omega/omega0 = " << omega_ratios[static_cast<std::size_t>(f)]
+       << "): an undamped resonance";
+    return SingularSystemError(os.str());
+  };
   const detail::WaveTransform waves(blades_, dof_);
   std::vector<ForcedResponse> out(static_cast<std::size_t>(nf));
-  for (Eigen::Index f = 0; f < nf; ++f) {
-    ForcedResponse& r = out[static_cast<std::size_t>(f)];
-    r.omega_ratio = omega_ratios[static_cast<std::size_t>(f)];
-    r.gamma = gamma_from_omega_ratio(r.omega_ratio);
-    const Eigen::VectorXcd xf = x.col(f);
-    r.blades = detail::unstack(xf, blades_, dof_);
-    r.waves = waves.waves(xf);
+  const Eigen::Index chunk = std::min(nf, kFrequencyChunk);
+  Eigen::MatrixXcd y(n, chunk), x(n, chunk);
+  for (Eigen::Index f0 = 0; f0 < nf; f0 += chunk) {
+    const Eigen::Index nc = std::min(chunk, nf - f0);
+    auto yc = y.leftCols(nc);
+    yc = c.replicate(1, nc);
+    // Back substitution (T - gamma_f I) y_f = c for the chunk's frequencies, by blocks of rows
+    // J = [j0, j1) from the bottom: inside the diagonal block column by column with the shifted
+    // pivots T_jj - gamma_f; above it Y(0:j0, :) -= T(0:j0, J) Y(J, :), which does not depend on
+    // gamma (the shift lives on the diagonal only): one matrix product for the whole chunk.
+    for (Eigen::Index j1 = n; j1 > 0; j1 -= kRowBlock) {
+      const Eigen::Index j0 = std::max<Eigen::Index>(0, j1 - kRowBlock);
+      for (Eigen::Index f = 0; f < nc; ++f) {
+        const cd gamma = gammas(f0 + f);
+        for (Eigen::Index j = j1 - 1; j >= j0; --j) {
+          const cd pivot = t_(j, j) - gamma;
+          if (!(std::norm(pivot) > tiny * tiny)) throw singular(f0 + f);
+          const cd yj = (y(j, f) /= pivot);
+          y.col(f).segment(j0, j - j0) -= t_.col(j).segment(j0, j - j0) * yj;
+        }
+      }
+      if (j0 > 0) {
+        detail::dense_product(t_.block(0, j0, j0, j1 - j0), y.block(j0, 0, j1 - j0, nc),
+                              y.block(0, 0, j0, nc), -1.0, 1.0);
+      }
+    }
+    auto xc = x.leftCols(nc);
+    detail::dense_product(u_, yc, xc);  // X = U Y
+    for (Eigen::Index f = 0; f < nc; ++f) {
+      ForcedResponse& r = out[static_cast<std::size_t>(f0 + f)];
+      r.omega_ratio = omega_ratios[static_cast<std::size_t>(f0 + f)];
+      r.gamma = gammas(f0 + f);
+      const Eigen::VectorXcd xf = x.col(f);
+      r.blades = detail::unstack(xf, blades_, dof_);
+      r.waves = waves.waves(xf);
+    }
   }
   return out;
 }
