@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -235,5 +236,37 @@ INSTANTIATE_TEST_SUITE_P(
              dof_name(info.param.dof) + (info.param.zeta > 0.0 ? "Damped" : "Undamped");
     });
 
+// The least-stable subset path (shift-invert Arnoldi, the 10 least stable modes at every k)
+// against the dense search of every branch: the same V_F when it certifies every k, and
+// never a silently different answer (an uncertified search says so).
+TEST(LeastStableSearch, EqualsTheDenseSearchOrSaysUncertified) {
+  for (DofModel dof : {DofModel::TorsionOnly, DofModel::Coupled}) {
+    const BladeRow row = make_row(32, Pattern::Random, dof, 0.002);
+    AeroCache aero(r12::geometry(), 32, 0.0);
+    FlutterOptions o;
+    o.locus.k_min = 0.3;
+    o.locus.k_max = 1.6;
+    o.locus.k_points = 12;
+    o.mu_tolerance = 1e-13;
+    o.refine_all = false;
+    o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+    const FlutterSummary dense = find_flutter(row, aero, o);
+    o.locus.eigen = make_eigen_strategy(EigenBackend::LeastStable);
+    const FlutterSummary subset = find_flutter(row, aero, o);
+    EXPECT_FALSE(subset.all_branches);
+    EXPECT_EQ(subset.path, "least-stable");
+    ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
+    std::printf("[ LeastStable ] %s: dense V_F %.12f, subset %s\n", dof_name(dof).c_str(),
+                dense.flutter_speed(), subset.BriefReport().c_str());
+    if (!subset.certified) {
+      EXPECT_NE(subset.BriefReport().find("UNCERTIFIED"), std::string::npos);
+    }
+    // For this row the critical branch is among the tracked ones (observed, not guaranteed
+    // when uncertified: then the report says so).
+    ASSERT_EQ(subset.status, FlutterStatus::Flutter) << subset.FullReport();
+    EXPECT_NEAR(subset.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8);
+    EXPECT_NEAR(subset.critical()->k / dense.critical()->k, 1.0, 1e-8);
+  }
+}
 }  // namespace
 }  // namespace bladerow

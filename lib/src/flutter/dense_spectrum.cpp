@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bladerow/fast/least_stable_eigen.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/dof_model.hpp"
@@ -142,7 +143,69 @@ class StrategyModel final : public SpectralModel {
   EigenStrategy strategy_;
 };
 
+/// The `count` least stable modes at every k (least_stable_eigen.hpp): a subset of the
+/// spectrum, tracked as one group. A solve is certified when the solver proved the returned set
+/// to be the count least stable of the whole spectrum (LeastStableSummary::certified) and the
+/// count-th returned mu_bar is <= 0, so that every eigenvalue with mu_bar > 0 is in the set.
+class LeastStableModel final : public SpectralModel {
+ public:
+  LeastStableModel(const BladeRow& row, const LeastStableOptions& options)
+      : row_(row), options_(options) {
+    options_.validate();
+  }
+
+  std::string path() const override { return "least-stable"; }
+  int groups() const override { return 1; }
+  int group_size(int) const override { return options_.count; }
+  bool all_branches() const override { return false; }
+  int uncertified_solves() const override { return uncertified_; }
+
+  ModeSet solve(int group, double k, const AeroTable& table) const override {
+    check_group(group, 1, "least-stable");
+    LeastStableSummary summary;
+    const EigenResult result = least_stable_eigen(row_, table, options_, &summary);
+    const int n = static_cast<int>(result.modes.size());
+    if (n != options_.count) {
+      std::ostringstream os;
+      os << "least-stable: " << n << " of " << options_.count << " modes converged at k = " << k
+         << " (" << summary.BriefReport() << ")";
+      throw std::runtime_error(os.str());
+    }
+    const bool all_unstable_inside = result.modes.back().frequency.mu_bar <= 0.0;
+    if (!(summary.certified && all_unstable_inside)) ++uncertified_;
+    ModeSet set;
+    set.k = k;
+    const Eigen::Index length = 2 * static_cast<Eigen::Index>(row_.size());
+    set.vectors.resize(length, n);
+    for (int j = 0; j < n; ++j) {
+      const Eigenmode& m = result.modes[static_cast<std::size_t>(j)];
+      set.gamma.push_back(m.gamma);
+      set.frequency.push_back(m.frequency);
+      set.dominant_r.push_back(m.dominant_r);
+      set.vectors.col(j) =
+          Eigen::Map<const Eigen::VectorXcd>(m.blades.data(), length) / m.blades.norm();
+    }
+    return set;
+  }
+
+  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
+    check_group(group, 1, "least-stable");
+    const Eigen::MatrixXcd blades = Eigen::Map<const Eigen::MatrixXcd>(x.data(), row_.size(), 2);
+    return make_eigenmode(gamma, blades, waves_of(blades));
+  }
+
+ private:
+  BladeRow row_;
+  LeastStableOptions options_;
+  mutable int uncertified_ = 0;
+};
+
 }  // namespace
+
+std::unique_ptr<SpectralModel> make_least_stable_model(const BladeRow& row,
+                                                       const LeastStableOptions& options) {
+  return std::make_unique<LeastStableModel>(row, options);
+}
 
 std::unique_ptr<SpectralModel> make_dense_physical_model(const BladeRow& row) {
   return std::make_unique<DensePhysicalModel>(row);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "bladerow/fast/least_stable_eigen.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/tuned.hpp"
 #include "flutter/spectral_model.hpp"
@@ -11,8 +12,8 @@ namespace bladerow {
 
 namespace {
 constexpr EigenBackend kBackends[] = {EigenBackend::DenseEMatrix, EigenBackend::DensePhysical,
-                                      EigenBackend::Tuned, EigenBackend::Periodic,
-                                      EigenBackend::Automatic};
+                                      EigenBackend::Tuned,        EigenBackend::Periodic,
+                                      EigenBackend::LeastStable,  EigenBackend::Automatic};
 
 /// Every mode through the block model of `backend`, least stable first.
 EigenResult block_modes(const BladeRow& row, const AeroTable& table, EigenBackend backend) {
@@ -40,6 +41,8 @@ std::string ToString(EigenBackend backend) {
       return "tuned";
     case EigenBackend::Periodic:
       return "periodic";
+    case EigenBackend::LeastStable:
+      return "least-stable";
     case EigenBackend::Automatic:
       return "automatic";
   }
@@ -52,7 +55,7 @@ EigenBackend EigenBackendFromString(const std::string& name) {
   }
   throw std::invalid_argument("EigenBackend: '" + name +
                               "' is not one of dense-e-matrix, dense-physical, tuned, periodic, "
-                              "automatic");
+                              "least-stable, automatic");
 }
 
 EigenStrategy make_eigen_strategy(EigenBackend backend) {
@@ -78,11 +81,19 @@ EigenStrategy make_eigen_strategy(EigenBackend backend) {
         return block_modes(row, table, EigenBackend::Periodic);
       };
       return s;
+    case EigenBackend::LeastStable:
+      s.solve = [](const BladeRow& row, const AeroTable& table) {
+        return least_stable_eigen(row, table);
+      };
+      return s;
     case EigenBackend::Automatic:
       s.solve = [](const BladeRow& row, const AeroTable& table) {
         if (is_tuned(row)) return eigen_tuned(row, table);
         if (detail::mistuning_period(row) < row.size()) {
           return block_modes(row, table, EigenBackend::Periodic);
+        }
+        if (row.size() * dofs_per_blade(row.dof) > detail::kDenseEigenLimit) {
+          return least_stable_eigen(row, table);
         }
         return eigen_physical(row, table);
       };

@@ -61,6 +61,12 @@ std::string FlutterSummary::BriefReport() const {
       if (c) os << "; lowest onset crossing inside: " << describe(*c);
       break;
   }
+  if (!all_branches) {
+    os << (certified ? " (tracked subset " + path + ", certified at every k)"
+                     : " (UNCERTIFIED: tracked subset " + path + ", " +
+                           std::to_string(uncertified_solves) +
+                           " k value(s) where an unstable branch outside it cannot be excluded)");
+  }
   os << " [" << cost(*this) << "]";
   return os.str();
 }

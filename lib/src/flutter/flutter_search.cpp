@@ -166,6 +166,9 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
         summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
   }
 
+  summary.all_branches = model->all_branches();
+  summary.uncertified_solves = model->uncertified_solves();
+  summary.certified = summary.all_branches || summary.uncertified_solves == 0;
   summary.eigen_solves = counters.eigen_solves;
   summary.eigen_seconds = counters.eigen_seconds;
   summary.aero_evaluations = aero.evaluations() - aero_evaluations;

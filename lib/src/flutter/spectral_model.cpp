@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bladerow/structure/dof_model.hpp"
 #include "flutter/spectral_model_impl.hpp"
 
 namespace bladerow::detail {
@@ -54,9 +55,14 @@ std::unique_ptr<SpectralModel> make_spectral_model(const BladeRow& row,
       }
       return make_periodic_model(row, p);
     }
+    case EigenBackend::LeastStable:
+      return make_least_stable_model(row, LeastStableOptions{});
     case EigenBackend::Automatic: {
       const int p = mistuning_period(row);
       if (p < row.size()) return make_periodic_model(row, p);
+      if (row.size() * dofs_per_blade(row.dof) > kDenseEigenLimit) {
+        return make_least_stable_model(row, LeastStableOptions{});
+      }
       return make_dense_physical_model(row);
     }
   }

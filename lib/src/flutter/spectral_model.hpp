@@ -61,6 +61,11 @@ class SpectralModel {
   virtual ModeSet solve(int group, double k, const AeroTable& table) const = 0;
   /// Every group at once (may share work between groups).
   virtual std::vector<ModeSet> solve_all(double k, const AeroTable& table) const;
+  /// True when every solve returns every eigenvalue of the row (false: a least-stable subset).
+  virtual bool all_branches() const { return true; }
+  /// Subset solves so far that could not certify that every eigenvalue with mu_bar > 0 was
+  /// among those returned (always 0 when all_branches()).
+  virtual int uncertified_solves() const { return 0; }
   /// The normalised mode (eigenmode.hpp) of `group` with eigenvalue gamma and local vector u.
   virtual Eigenmode mode(int group, const AeroTable& table, std::complex<double> gamma,
                          const Eigen::VectorXcd& local) const = 0;
@@ -69,8 +74,13 @@ class SpectralModel {
 /// The smallest P (1 <= P <= N, P | N) with blade s equal to blade s mod P for every s.
 int mistuning_period(const BladeRow& row);
 
+/// Rows with more than this many unknowns N d (and no period below N) take the least-stable
+/// path under Automatic: a dense eigen-solve of 1024 x 1024 costs ~10 s here (bench/RESULTS.md).
+inline constexpr int kDenseEigenLimit = 512;
+
 /// The model of `strategy`: its built-in backend when it has one (Automatic: tuned or periodic
-/// when the period P < N, else dense physical), otherwise its solve function as one group.
+/// when the period P < N, else dense physical up to kDenseEigenLimit unknowns, else the
+/// least-stable subset), otherwise its solve function as one group.
 /// Throws std::invalid_argument when a forced backend does not apply (Tuned for a mistuned
 /// row, Periodic for a row without a period below N).
 std::unique_ptr<SpectralModel> make_spectral_model(const BladeRow& row,

@@ -2,6 +2,8 @@
 // Internal: the back-ends behind make_spectral_model (spectral_model.hpp).
 #include <memory>
 
+#include "bladerow/fast/least_stable_eigen.hpp"
+
 #include "flutter/spectral_model.hpp"
 
 namespace bladerow::detail {
@@ -14,6 +16,11 @@ std::unique_ptr<SpectralModel> make_periodic_model(const BladeRow& row, int peri
 
 /// One group: the dense eigen-solve of H = D + G A_phys (eq. 10').
 std::unique_ptr<SpectralModel> make_dense_physical_model(const BladeRow& row);
+
+/// One group: the options.count least stable modes at every k (shift-invert Arnoldi on the
+/// FFT operator, least_stable_eigen.hpp), a subset of the spectrum.
+std::unique_ptr<SpectralModel> make_least_stable_model(const BladeRow& row,
+                                                       const LeastStableOptions& options);
 
 /// One group: the modes `strategy.solve` returns (any back-end, e.g. the E-matrix reference).
 std::unique_ptr<SpectralModel> make_strategy_model(const BladeRow& row,

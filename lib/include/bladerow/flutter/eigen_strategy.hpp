@@ -32,11 +32,18 @@ using EigenSolveFn = std::function<EigenResult(const BladeRow& row, const AeroTa
 ///  * Periodic:      a row whose blades repeat with period P (blade s = blade s mod P, P | N,
 ///                   e.g. alternating mistuning P = 2): N/P exact blocks of size P d
 ///                   (flutter/spectral_model.hpp derives them); throws when P = N.
+///  * LeastStable:   the 10 least stable modes at every k (fast/least_stable_eigen.hpp:
+///                   shift-invert Arnoldi on the FFT operator, O(N log N) per solve): a SUBSET
+///                   of the spectrum. The search then reports all_branches = false and whether
+///                   every k was certified (the solver's Bauer-Fike bound, and the 10th mu_bar
+///                   <= 0 so that no unstable eigenvalue was left out); an uncertified search
+///                   can miss a branch that crosses mu_bar = 0 outside the tracked set.
 ///  * Automatic:     Tuned when the row is tuned, Periodic when its period P is below N, else
-///                   DensePhysical (the same eigenvalues as DenseEMatrix, cheaper assembly).
+///                   DensePhysical (the same eigenvalues as DenseEMatrix, cheaper assembly) up
+///                   to N d = 512 unknowns, else LeastStable.
 /// The root locus and the flutter search track branches within each independent block
 /// (wave r, or the P waves of a periodic block), which is exact: blocks never exchange modes.
-enum class EigenBackend { DenseEMatrix, DensePhysical, Tuned, Periodic, Automatic };
+enum class EigenBackend { DenseEMatrix, DensePhysical, Tuned, Periodic, LeastStable, Automatic };
 
 struct EigenStrategy {
   std::string name;    ///< for reports ("dense-e-matrix", "tuned", or the user's name)
@@ -47,13 +54,14 @@ struct EigenStrategy {
   std::optional<EigenBackend> backend = std::nullopt;
 };
 
-/// "dense-e-matrix", "dense-physical", "tuned", "periodic", "automatic".
+/// "dense-e-matrix", "dense-physical", "tuned", "periodic", "least-stable", "automatic".
 std::string ToString(EigenBackend backend);
 /// Inverse of ToString; throws std::invalid_argument listing the admissible names.
 EigenBackend EigenBackendFromString(const std::string& name);
 
 /// The path a root locus or a flutter search with `strategy` runs for `row`, without solving:
-/// "tuned", "periodic", "dense-physical", "dense-e-matrix" or the strategy's name, and the
+/// "tuned", "periodic", "dense-physical", "dense-e-matrix", "least-stable" or the strategy's
+/// name, and the
 /// number of independent blocks its branches are tracked in. Throws std::invalid_argument
 /// where make_eigen_strategy's backend does not apply to the row (e.g. Tuned for a mistuned row).
 struct EigenPath {

@@ -60,9 +60,16 @@ struct FlutterSummary {
   /// strategy's name (eigen_strategy.hpp).
   std::string path;
   int groups = 1;  ///< independent blocks the branches were tracked in
-  /// Every branch of the row was tracked (all eigenvalues at every k): true for every built-in
-  /// path and for a user strategy that returns every mode.
+  /// Every branch of the row was tracked (all eigenvalues at every k): true for every path but
+  /// "least-stable" (and a user strategy, which is taken to return every mode).
   bool all_branches = true;
+  /// least-stable path: k values (locus points, trial points) where the tracked subset was not
+  /// certified to hold every eigenvalue with mu_bar > 0 (eigen_strategy.hpp).
+  int uncertified_solves = 0;
+  /// No branch can have been missed: all_branches, or every subset solve certified. When false
+  /// the result holds for the tracked branches only: a branch that crosses mu_bar = 0 outside
+  /// the tracked set at an uncertified k would not be seen (and the status says so).
+  bool certified = true;
 
   /// Every crossing found, by flutter speed ascending.
   std::vector<FlutterCrossing> crossings;
