@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "aero/cascade_pressure.hpp"
+#include "aero/dense_solve.hpp"
 #include "aero/exp_integral.hpp"
 #include "aero/isolated_upstream.hpp"
 
@@ -74,7 +75,7 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
     E(j, 1) = x;
     E(j, 2) = x * x;
   }
-  z_ = steady_row_operator(grid, kernel).partialPivLu().solve(E);
+  z_ = solve_dense(steady_row_operator(grid, kernel), E);
   F_ = w * z_.colwise().sum().transpose();
   Xm_ = w * (z_.transpose() * grid.x.cast<cdouble>());
 

@@ -48,10 +48,12 @@ std::vector<cdouble> isolated_upstream_functional(double k, int terms) {
         U[0] -= base * I * et / (1.0 - I * et);
         const cdouble step = I * et;
         cdouble vj = 0.5 * base;
+        double magnitude = std::abs(vj);  // |vj| = |base| e^{-jt}/2, by its own recurrence
         for (int j = 1; j < terms; ++j) {
           vj *= step;
           U[j] -= vj;
-          if (std::abs(vj) < 1e-30) break;
+          magnitude *= et;
+          if (magnitude < 1e-30) break;
         }
       }
     }

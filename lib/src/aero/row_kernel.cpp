@@ -1,5 +1,6 @@
 #include "aero/row_kernel.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "aero/exp_integral.hpp"
@@ -13,11 +14,6 @@ const cdouble kI(0.0, 1.0);
 constexpr double kTaylorRadius = 0.1;
 // Terms of the series used there: 0.1^20 = 1e-20.
 constexpr int kTaylorUsed = 20;
-// 1/z without the inf/nan bookkeeping of std::complex division (z is never 0 or huge here).
-inline cdouble reciprocal(cdouble z) {
-  const double n = z.real() * z.real() + z.imag() * z.imag();
-  return {z.real() / n, -z.imag() / n};
-}
 }  // namespace
 
 namespace {
@@ -95,8 +91,12 @@ cdouble RowKernel::f(cdouble z) const {
 }
 
 cdouble RowKernel::taylor(cdouble z) const {
+  return taylor(z, kTaylorUsed);
+}
+
+cdouble RowKernel::taylor(cdouble z, int terms) const {
   cdouble s = 0.0;
-  for (int n = kTaylorUsed - 1; n >= 0; --n) s = s * z + taylor_[n];
+  for (int n = terms - 1; n >= 0; --n) s = s * z + taylor_[n];
   return s;
 }
 
@@ -105,40 +105,114 @@ cdouble RowKernel::f_minus_pole(cdouble z) const {
   return f(z) - 1.0 / z;
 }
 
+namespace {
+
+// Terms of the Taylor series of f(z) - 1/z needed at |z| = r so that r^n <= kTaylorRadius^
+// kTaylorUsed (the truncation of the full series at the edge of its disc): the smallest n with
+// r^2 <= 10^{-2 kTaylorUsed / n}.
+struct TaylorTermCount {
+  std::array<double, kTaylorUsed + 1> r2_max{};  // r2_max[n]: largest r^2 served by n terms
+  TaylorTermCount() {
+    for (int n = 1; n <= kTaylorUsed; ++n) {
+      r2_max[n] = std::pow(kTaylorRadius, 2.0 * kTaylorUsed / n);
+    }
+  }
+  int operator()(double r2) const {
+    int n = 1;
+    while (n < kTaylorUsed && r2 > r2_max[n]) ++n;
+    return n;
+  }
+};
+
+}  // namespace
+
 void RowKernel::regular_block(const double* targets, int n_targets, const double* sources,
                               int n_sources, Eigen::MatrixXcd& out) const {
   // f(z) = -2 pi i e^{i beta z} / (1 - e^{2 pi i z}), z = (x_t - x_s)/d, written with
   // A(x) = e^{i beta x/d}, B(x) = e^{2 pi i x/d} as  f = -2 pi i (A_t/A_s) B_s / (B_s - B_t).
   // One expression serves both signs of Im z: the per-point factors stay O(e^{2 pi |x|/s}).
+  // With 1/d = (sin xi - i cos xi)/s, i beta x/d = (beta x/s)(cos xi + i sin xi) and
+  // i beta x/conj(d) = (beta x/s)(-cos xi + i sin xi): the factors of d and conj(d) (C, D) share
+  // their phase and have reciprocal moduli.
+  static const TaylorTermCount taylor_terms;
   out.resize(n_targets, n_sources);
   const cdouble inv_d = 1.0 / d_, inv_dbar = 1.0 / dbar_;
-  auto factors = [&](const double* x, int n, cdouble inv, Eigen::ArrayXcd& A, Eigen::ArrayXcd& B) {
-    A.resize(n);
-    B.resize(n);
-    for (int i = 0; i < n; ++i) {
-      A(i) = std::exp(kI * beta_ * x[i] * inv);
-      B(i) = std::exp(2.0 * kPi * kI * x[i] * inv);
-    }
-  };
-  Eigen::ArrayXcd At, Bt, As, Bs, Ct, Dt, Cs, Ds;  // A, B for d; C, D for conj(d)
-  factors(targets, n_targets, inv_d, At, Bt);
-  factors(sources, n_sources, inv_d, As, Bs);
-  factors(targets, n_targets, inv_dbar, Ct, Dt);
-  factors(sources, n_sources, inv_dbar, Cs, Ds);
-  const Eigen::ArrayXcd Bs_over_As = Bs / As, Ds_over_Cs = Ds / Cs;
+  const double cx = std::cos(stagger_) / gap_, sx = std::sin(stagger_) / gap_;
   const cdouble c1 = -2.0 * kPi * kI * inv_d * (-1.0 / (4.0 * kPi));
   const cdouble c2 = -2.0 * kPi * kI * inv_dbar * (-1.0 / (4.0 * kPi));
+  // Per target: c1 A, c2 C and B, D; per source: B/A, D/C and B, D; split into real and
+  // imaginary parts so that the pair loop below is plain real arithmetic over targets.
+  Eigen::ArrayXd tAr(n_targets), tAi(n_targets), tCr(n_targets), tCi(n_targets), tBr(n_targets),
+      tBi(n_targets), tDr(n_targets), tDi(n_targets);
+  for (int i = 0; i < n_targets; ++i) {
+    const double x = targets[i];
+    const double ea = std::exp(beta_ * x * cx), eb = std::exp(2.0 * kPi * x * cx);
+    const cdouble pa = std::polar(1.0, beta_ * x * sx), pb = std::polar(1.0, 2.0 * kPi * x * sx);
+    const cdouble a = c1 * (ea * pa), c = c2 * (pa / ea), b = eb * pb, d = pb / eb;
+    tAr(i) = a.real(), tAi(i) = a.imag(), tCr(i) = c.real(), tCi(i) = c.imag();
+    tBr(i) = b.real(), tBi(i) = b.imag(), tDr(i) = d.real(), tDi(i) = d.imag();
+  }
   const double near = kTaylorRadius * gap_;
+  const double inv_gap2 = 1.0 / (gap_ * gap_);
+  const double inv_2pi = 1.0 / (2.0 * kPi);
+  Eigen::ArrayXd re(n_targets), im(n_targets);
   for (int j = 0; j < n_sources; ++j) {
+    const double xs = sources[j];
+    const double eb = std::exp(2.0 * kPi * xs * cx);
+    const double ee = std::exp((2.0 * kPi - beta_) * xs * cx);  // |B/A|
+    const cdouble pb = std::polar(1.0, 2.0 * kPi * xs * sx);
+    const cdouble pe = std::polar(1.0, (2.0 * kPi - beta_) * xs * sx);
+    const cdouble sB = eb * pb, sD = pb / eb, sE = ee * pe, sG = pe / ee;  // sE = B/A, sG = D/C
+    const double sBr = sB.real(), sBi = sB.imag(), sDr = sD.real(), sDi = sD.imag();
+    const double sEr = sE.real(), sEi = sE.imag(), sGr = sG.real(), sGi = sG.imag();
+    const double* __restrict xt = targets;
+    const double* __restrict Ar = tAr.data();
+    const double* __restrict Ai = tAi.data();
+    const double* __restrict Cr = tCr.data();
+    const double* __restrict Ci = tCi.data();
+    const double* __restrict Br = tBr.data();
+    const double* __restrict Bi = tBi.data();
+    const double* __restrict Dr = tDr.data();
+    const double* __restrict Di = tDi.data();
+    double* __restrict o_re = re.data();
+    double* __restrict o_im = im.data();
+    // Closed form: out = c1 A_t (B_s/A_s)/(B_s - B_t) + c2 C_t (D_s/C_s)/(D_s - D_t)
+    // + 1/(2 pi delta), the three reciprocals from one division. Pairs nearer than `near` get
+    // placeholder operands here and their Taylor value below.
     for (int i = 0; i < n_targets; ++i) {
-      const double delta = targets[i] - sources[j];
+      const double delta = xt[i] - xs;
+      // 1 for a far pair, 0 for a near one (a blend, not a branch: the loop vectorises).
+      // (copysign: a comparison would be control flow to the vectoriser under trapping math.)
+      const double far = 0.5 + 0.5 * std::copysign(1.0, std::abs(delta) - near), nf = 1.0 - far;
+      const double z1r = sBr - Br[i], z1i = sBi - Bi[i];
+      const double z2r = sDr - Dr[i], z2i = sDi - Di[i];
+      const double n1 = far * (z1r * z1r + z1i * z1i) + nf;
+      const double n2 = far * (z2r * z2r + z2i * z2i) + nf;
+      const double dd = far * delta + nf;
+      const double n12 = n1 * n2;
+      const double inv = 1.0 / (n12 * dd);
+      const double s1 = n2 * dd * inv, s2 = n1 * dd * inv;
+      const double r1r = z1r * s1, r1i = -z1i * s1, r2r = z2r * s2, r2i = -z2i * s2;
+      const double p1r = Ar[i] * sEr - Ai[i] * sEi, p1i = Ar[i] * sEi + Ai[i] * sEr;
+      const double p2r = Cr[i] * sGr - Ci[i] * sGi, p2i = Cr[i] * sGi + Ci[i] * sGr;
+      o_re[i] = p1r * r1r - p1i * r1i + p2r * r2r - p2i * r2i + n12 * inv * inv_2pi;
+      o_im[i] = p1r * r1i + p1i * r1r + p2r * r2i + p2i * r2r;
+    }
+    for (int i = 0; i < n_targets; ++i) {
+      const double delta = targets[i] - xs;
       if (std::abs(delta) < near) {
-        out(i, j) =
-            -(taylor(delta * inv_d) * inv_d + taylor(delta * inv_dbar) * inv_dbar) / (4.0 * kPi);
+        // |delta/d| = |delta|/s for both row directions.
+        const int n = taylor_terms(delta * delta * inv_gap2);
+        out(i, j) = -(taylor(delta * inv_d, n) * inv_d + taylor(delta * inv_dbar, n) * inv_dbar) /
+                    (4.0 * kPi);
+      } else if (std::isfinite(re(i)) && std::isfinite(im(i))) {
+        out(i, j) = cdouble(re(i), im(i));
       } else {
-        out(i, j) = c1 * At(i) * Bs_over_As(j) * reciprocal(Bs(j) - Bt(i)) +
-                    c2 * Ct(i) * Ds_over_Cs(j) * reciprocal(Ds(j) - Dt(i)) +
-                    1.0 / (2.0 * kPi * delta);
+        // n1 n2 delta out of range (only for gaps far below a chord): one division each.
+        const cdouble z1 = sB - cdouble(tBr(i), tBi(i)), z2 = sD - cdouble(tDr(i), tDi(i));
+        out(i, j) = cdouble(tAr(i), tAi(i)) * sE * (std::conj(z1) / std::norm(z1)) +
+                    cdouble(tCr(i), tCi(i)) * sG * (std::conj(z2) / std::norm(z2)) +
+                    inv_2pi / delta;
       }
     }
   }

@@ -59,9 +59,10 @@ class RowKernel {
   cdouble offset() const { return d_; }
 
  private:
-  cdouble f(cdouble z) const;             // row sum, closed form, overflow-safe
-  cdouble f_minus_pole(cdouble z) const;  // f(z) - 1/z, analytic at 0
-  cdouble taylor(cdouble z) const;        // f(z) - 1/z by its series, |z| < kTaylorRadius
+  cdouble f(cdouble z) const;                  // row sum, closed form, overflow-safe
+  cdouble f_minus_pole(cdouble z) const;       // f(z) - 1/z, analytic at 0
+  cdouble taylor(cdouble z) const;             // f(z) - 1/z by its series, |z| < kTaylorRadius
+  cdouble taylor(cdouble z, int terms) const;  // the same, first `terms` terms
 
   static constexpr int kTaylorTerms = 34;
   static const std::array<cdouble, kTaylorTerms + 1>& bernoulli_series();
