@@ -3,6 +3,8 @@
 // coefficients are known: the time includes every assembly and decomposition.
 //   fast   fast_sweep with Auto: the Schur sweep at N = 56 (one Schur form, a triangular
 //          solve per frequency); GMRES + KLU with refactorisation per frequency at N = 1024
+//   Krylov / Schur  the same with the path forced (also at the sizes of solver_choice.cpp's
+//          cost model)
 //   dense  the dense physical system assembled once and one LU per frequency
 //          (solvers/forced_response.hpp sweep_response); at N = 1024 only 5 frequencies are
 //          run and the time is reported per frequency (counter per_frequency_ms) to be
@@ -21,11 +23,16 @@ namespace {
 
 std::vector<double> ratios(int count) {
   std::vector<double> w;
+  if (count == 1) return {1.0};
   for (int i = 0; i < count; ++i) w.push_back(0.95 + 0.1 * i / (count - 1));
   return w;
 }
 
 const WakeExcitation kWake{11, 1.0};
+// Engine order 11 where the row has more than 11 blades, 11 mod N otherwise.
+WakeExcitation wake(int n) {
+  return WakeExcitation{11 % n, 1.0};
+}
 
 double worst_error(const std::vector<ForcedResponse>& a, const std::vector<ForcedResponse>& b) {
   double worst = 0.0;
@@ -77,34 +84,38 @@ void BM_SweepKrylov(benchmark::State& state) {
   o.krylov.threads = static_cast<int>(state.range(1));
   std::vector<ForcedResponse> out;
   for (auto _ : state) {
-    out = fast_sweep(row, t, kWake, w, o);
+    out = fast_sweep(row, t, wake(n), w, o);
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["N"] = n;
   state.counters["threads"] = o.krylov.threads;
   if (n <= 64) {
     const std::vector<ForcedResponse> dense =
-        sweep_response(assemble_system(row, t, Formulation::Physical), kWake, w);
+        sweep_response(assemble_system(row, t, Formulation::Physical), wake(n), w);
     state.counters["error_vs_dense"] = worst_error(out, dense);
   }
 }
 
 void BM_SweepSchur(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const int points = static_cast<int>(state.range(1));
   const BladeRow row = random_row(n);
   const AeroTable& t = table(n);
-  const std::vector<double> w = ratios(500);
+  const std::vector<double> w = ratios(points);
   FastOptions o;
   o.solver = SolverChoice::Schur;
   std::vector<ForcedResponse> out;
   for (auto _ : state) {
-    out = fast_sweep(row, t, kWake, w, o);
+    out = fast_sweep(row, t, wake(n), w, o);
     benchmark::DoNotOptimize(out.data());
   }
   state.counters["N"] = n;
-  const std::vector<ForcedResponse> dense =
-      sweep_response(assemble_system(row, t, Formulation::Physical), kWake, w);
-  state.counters["error_vs_dense"] = worst_error(out, dense);
+  state.counters["points"] = points;
+  if (n <= 64) {
+    const std::vector<ForcedResponse> dense =
+        sweep_response(assemble_system(row, t, Formulation::Physical), wake(n), w);
+    state.counters["error_vs_dense"] = worst_error(out, dense);
+  }
 }
 
 void BM_SweepDense(benchmark::State& state) {
@@ -136,7 +147,18 @@ BENCHMARK(BM_SweepKrylov)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
-BENCHMARK(BM_SweepSchur)->Arg(56)->Unit(benchmark::kMillisecond);
+// The Schur sweep forced: N = 56 with 500 points (the target), and the sizes and point counts
+// behind the cost model of solver_choice.cpp (Schur form ~ n^3 once, ~ n^2 per frequency).
+BENCHMARK(BM_SweepSchur)->Args({56, 500})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepSchur)
+    ->ArgsProduct({{8, 16, 28, 112, 256}, {1, 500}})
+    ->Args({56, 1})
+    ->Unit(benchmark::kMillisecond);
+// GMRES + KLU per frequency at the same sizes, one thread (the other term of the cost model).
+BENCHMARK(BM_SweepKrylov)
+    ->ArgsProduct({{8, 16, 28, 112, 256}, {1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_SweepDense)->Args({56, 500})->Iterations(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SweepDense)->Args({1024, 5})->Iterations(1)->Unit(benchmark::kMillisecond);
 

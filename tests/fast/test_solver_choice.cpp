@@ -40,12 +40,16 @@ TEST(SolverChoice, AutoPicksByStructure) {
   EXPECT_EQ(pick(rogue, SolveRequest::AllEigenvalues), SolverChoice::Woodbury);
   EXPECT_EQ(pick(random, SolveRequest::Response), SolverChoice::Krylov);
   // The Schur form pays only for many frequencies (cost model in solver_choice.cpp): at
-  // N = 56 coupled from ~550 on, at N = 40 from ~280.
+  // N = 56 coupled from ~190 on (so the 500-point sweep takes it), at N = 40 from ~115; a
+  // sweep on 4 threads divides the Krylov cost by 4 and keeps GMRES + KLU at 500 points.
   EXPECT_EQ(pick(random, SolveRequest::Sweep, 5000), SolverChoice::Schur);
-  EXPECT_EQ(pick(random, SolveRequest::Sweep, 500), SolverChoice::Krylov);
+  EXPECT_EQ(pick(random, SolveRequest::Sweep, 500), SolverChoice::Schur);
+  EXPECT_EQ(pick(random, SolveRequest::Sweep, 100), SolverChoice::Krylov);
+  EXPECT_EQ(choose_solver(random, SolveRequest::Sweep, 500, std::nullopt, 4).solver,
+            SolverChoice::Krylov);
   const BladeRow random40 = fasttest::make_row(40, DofModel::Coupled, Kind::Random, true);
   EXPECT_EQ(pick(random40, SolveRequest::Sweep, 1000), SolverChoice::Schur);
-  EXPECT_EQ(pick(random40, SolveRequest::Sweep, 100), SolverChoice::Krylov);
+  EXPECT_EQ(pick(random40, SolveRequest::Sweep, 50), SolverChoice::Krylov);
   EXPECT_EQ(pick(random, SolveRequest::Sweep, 2), SolverChoice::Krylov);
   EXPECT_EQ(pick(random, SolveRequest::AllEigenvalues), SolverChoice::Dense);
   EXPECT_EQ(pick(random, SolveRequest::LeastStable), SolverChoice::Dense);

@@ -107,14 +107,17 @@ SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequenc
       plan.reason = n <= 16 ? "tiny row" : "every blade mistuned: GMRES + KLU";
       break;
     case SolveRequest::Sweep: {
-      // Cost model from bench/RESULTS.md (2-core Xeon, one thread; n here is N d): Schur form
-      // of H ~1.3e-8 n^3 s once + triangular solve ~1.8e-9 n^2 s per frequency, against GMRES +
-      // KLU refactorisation ~1e-6 N s per frequency, divided by the sweep's threads (the Schur
-      // path runs on one). N = 56 coupled, one thread: Schur pays from ~550 frequencies on;
-      // N = 32 from ~120.
+      // Cost model from bench/RESULTS.md (bench_fast_sweep BM_SweepSchur / BM_SweepKrylov, one
+      // thread; n here is N d). Schur path: the Schur form of H (LAPACK zgees) ~4e-9 n^3 +
+      // 3e-7 n^2 s once, then ~5e-10 n^2 + 2.5e-8 n s per frequency (blocked back substitution,
+      // X = U Y, output); Krylov path: GMRES + KLU refactorisation ~1e-6 N s per frequency,
+      // divided by the sweep's threads (the Schur path runs on one). Coupled rows, one thread:
+      // Schur pays from ~70 frequencies on at N = 28, ~190 at N = 56, ~740 at N = 112.
       const double nd = static_cast<double>(n), f = static_cast<double>(frequencies);
       const double krylov = 1e-6 * (nd / d) * f / std::max(1, threads);
-      if (n <= 512 && frequencies >= 4 && 1.3e-8 * nd * nd * nd + 1.8e-9 * nd * nd * f < krylov) {
+      const double schur =
+          4e-9 * nd * nd * nd + 3e-7 * nd * nd + (5e-10 * nd * nd + 2.5e-8 * nd) * f;
+      if (n <= 512 && frequencies >= 4 && schur < krylov) {
         plan.solver = SolverChoice::Schur;
         plan.reason = std::to_string(frequencies) + " frequencies amortise one Schur form";
       } else {

@@ -2,14 +2,17 @@
 // Frequency sweeps at fixed k with one decomposition: at fixed k the A_r do not depend on
 // omega/omega0 (the paper's k-method), so H = K^{-1}(M + A_phys) = D + G A_phys is fixed and
 // only gamma moves. With the complex Schur form H = U T U^H (U unitary, T upper triangular;
-// one O((N d)^3) decomposition),
+// one O((N d)^3) decomposition, LAPACK's zgees),
 //   X(gamma) = -(H - gamma I)^{-1} G F_wake = -U (T - gamma I)^{-1} U^H G F_wake,
-// so each frequency costs one triangular solve, O((N d)^2), and the back-transformation of all
-// frequencies is one matrix product. This is modal superposition (T's diagonal holds the
+// so each frequency costs one triangular solve, O((N d)^2). The solves run for blocks of
+// frequencies at once: the shift gamma sits on the diagonal only, so every off-diagonal block
+// update of the back substitution is one matrix product for all the block's frequencies, and
+// so is the back-transformation X = U Y. This is modal superposition (T's diagonal holds the
 // eigenvalues) done with the unitary Schur vectors instead of eigenvectors, so it is backward
 // stable: no cond(V) amplification for the close or nearly defective eigenvalues of mistuned
-// rows. Exact (to rounding) for any row, mistuned axes included; worth it when the number of
-// frequencies exceeds roughly N d / 20 (bench/RESULTS.md), and for N d up to a few hundred.
+// rows. Exact (to rounding) for any row, mistuned axes included; worth it when the frequencies
+// outnumber a small multiple of N d (the measured cost model of solver_choice.cpp), for N d
+// up to a few hundred.
 #include <Eigen/Core>
 #include <vector>
 

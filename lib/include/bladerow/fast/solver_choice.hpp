@@ -13,15 +13,17 @@
 //              frequency (schur_sweep.hpp).                                          exact
 //   Truncated  responses only: the sparse matrix with q neighbours, no Krylov
 //              (krylov_solver.hpp); an APPROXIMATION with its residual reported.
-//   Dense      the reference solvers of solvers/ (physical formulation, dense LU / Schur).
+//   Dense      the reference solvers of solvers/ (physical formulation: dense LU, LAPACK
+//              eigen-solve).
 //
 // Auto's rules (crossovers measured in bench/RESULTS.md, "Fast solvers"):
 //   Tuned if m = 0 on a common axis; else Woodbury if the axis is common and m d <= 64
 //   (responses, sweeps) or m d <= 48 (eigenvalues); else
 //   response:        Dense if N d <= 16, else Krylov;
 //   sweep (F pts):   Schur if N d <= 512, F >= 4 and the measured cost model says it is
-//                    cheaper (1.3e-8 (N d)^3 + 1.8e-9 (N d)^2 F < 1e-6 N F seconds: N = 56
-//                    coupled from ~550 frequencies on), else Dense if N d <= 16, else Krylov;
+//                    cheaper (one O((N d)^3) Schur form plus O((N d)^2) per frequency against
+//                    O(N) per frequency and thread for GMRES + KLU; constants and crossovers
+//                    in solver_choice.cpp), else Dense if N d <= 16, else Krylov;
 //   all eigenvalues: Dense;
 //   least stable:    Dense if N d <= 400, else Krylov.
 #include <optional>
