@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "bladerow/aero/aero_interpolant.hpp"
 #include "bladerow/aero/whitehead.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/tuned.hpp"
@@ -67,9 +71,32 @@ std::string FlutterEngine::eigen_solver_name(SolverMethod method, const BladeRow
 
 struct FlutterEngine::Impl {
   Impl(const CascadeGeometry& g, int n, double a, const AeroOptions& o, SolverMethod m)
-      : cache(g, n, a, o), method(m) {}
-  AeroCache cache;
+      : geometry(g), blades(n), axis(a), aero_options(o), cache(g, n, a, o), method(m) {}
+  CascadeGeometry geometry;
+  int blades;
+  double axis;
+  AeroOptions aero_options;
+  AeroCache cache;  ///< direct tables ([modes], response)
+  /// Per k range of a root locus / flutter search / sweep: tables from a Chebyshev interpolant
+  /// in ln k (aero/aero_interpolant.hpp, relative error <= 1e-10), built once per range.
+  std::map<std::pair<double, double>, std::unique_ptr<AeroCache>> interpolated;
+  int interpolant_nodes = 0;
+  double interpolant_seconds = 0.0;
   SolverMethod method;
+
+  AeroCache& range_cache(const KRange& range) {
+    auto& slot = interpolated[{range.k_min, range.k_max}];
+    if (!slot) {
+      const auto start = std::chrono::steady_clock::now();
+      const auto interpolant = std::make_shared<AeroInterpolant>(
+          geometry, blades, axis, range.k_min, range.k_max, aero_options);
+      interpolant_nodes += interpolant->nodes();
+      slot = std::make_unique<AeroCache>([interpolant](double k) { return interpolant->table(k); });
+      interpolant_seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    return *slot;
+  }
 
   RootLocusOptions locus_options(const KRange& range) const {
     RootLocusOptions o;
@@ -115,15 +142,17 @@ const AeroTable& FlutterEngine::table(double k) {
   return impl_->cache.table(k);
 }
 int FlutterEngine::aero_evaluations() const {
-  return impl_->cache.evaluations();
+  return impl_->cache.evaluations() + impl_->interpolant_nodes;  // direct tables only
 }
 double FlutterEngine::aero_seconds() const {
-  return impl_->cache.seconds();
+  double t = impl_->cache.seconds() + impl_->interpolant_seconds;
+  for (const auto& [range, cache] : impl_->interpolated) t += cache->seconds();
+  return t;
 }
 
 Locus FlutterEngine::root_locus(const BladeRow& row, const KRange& range) {
   const RootLocusOptions options = impl_->locus_options(range);
-  const RootLocus l = compute_root_locus(row, impl_->cache, options);
+  const RootLocus l = compute_root_locus(row, impl_->range_cache(range), options);
   Locus out;
   const EigenPath p = describe_eigen_path(row, options.eigen);
   out.path = p.path;
@@ -142,7 +171,7 @@ FlutterOutcome FlutterEngine::flutter(const BladeRow& row, const KRange& range) 
   FlutterOptions o;
   o.locus = impl_->locus_options(range);
   o.refine_all = false;  // only the critical crossing is refined; the others are estimates
-  const FlutterSummary s = find_flutter(row, impl_->cache, o);
+  const FlutterSummary s = find_flutter(row, impl_->range_cache(range), o);
   FlutterOutcome out;
   out.eigen_solves = s.eigen_solves;
   out.path = s.path;

@@ -737,6 +737,9 @@ void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress
   j.value("theory", "Whitehead (1960) incompressible flat-plate cascade (aero/whitehead.hpp)");
   j.value("terms", run.aero.terms).value("reference_axis", run.blade.a);
   j.value("tables_computed", engine.aero_evaluations()).value("seconds", engine.aero_seconds());
+  j.value("k_interpolation",
+          "root loci, flutter searches and sweeps: Chebyshev interpolant in ln k per k range, "
+          "relative error <= 1e-10 (aero/aero_interpolant.hpp); [modes] and [response]: direct");
   j.end_object();
   j.value("seconds", seconds_since(t0));
   j.end_object();
