@@ -9,6 +9,7 @@
 #include "aero/dense_reference.hpp"
 #include "aero_reference.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "legacy_reference.hpp"
 
 namespace bladerow {
 namespace {
@@ -49,6 +50,24 @@ TEST(AeroFastPath, AllPhasesMatchDenseSolve) {
           detail::dense_cascade_coefficients(g, k, 2 * M_PI * r / 11, 0.15, AeroOptions{24});
       EXPECT_LT(max_relative_difference(table[r], dense), kTolerance) << "k=" << k << " r=" << r;
     }
+  }
+}
+
+// The values before the fast path (legacy_reference.hpp, with its generator): the kernel
+// blocks, the collocation solve and the upstream functional were all rewritten; the discrete
+// problem was not, so the coefficients agree to rounding (measured worst 3.6e-14 over the 480
+// generated cases, s/c 0.25 .. 1000, stagger -40 .. 80 deg, k 1e-3 .. 20).
+TEST(AeroFastPath, MatchesValuesBeforeTheFastPath) {
+  for (const test::LegacyCase& c : test::kLegacyCases) {
+    AeroCoefficients ref;
+    const double* v = c.values;
+    ref.motion << std::complex<double>(v[0], v[1]), std::complex<double>(v[2], v[3]),
+        std::complex<double>(v[4], v[5]), std::complex<double>(v[6], v[7]);
+    ref.wake << std::complex<double>(v[8], v[9]), std::complex<double>(v[10], v[11]);
+    const auto now = cascade_coefficients({c.gap_chord, c.stagger_deg * M_PI / 180.0}, c.k, c.beta,
+                                          test::kLegacyAxis);
+    EXPECT_LT(max_relative_difference(now, ref), kTolerance)
+        << "s/c=" << c.gap_chord << " xi=" << c.stagger_deg << " k=" << c.k << " beta=" << c.beta;
   }
 }
 
