@@ -53,9 +53,16 @@ FlutterOptions search_options(EigenBackend backend, bool refine_all) {
 
 void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backend) {
   FlutterSummary s;
+  // The reference (dense E-matrix) with a direct table per k, as before issue 11; every other
+  // back-end through find_flutter(row, geometry): tables from the Chebyshev interpolant in ln k.
   for (auto _ : state) {
-    AeroCache aero(r12::geometry(), row.size(), 0.0);
-    s = find_flutter(row, aero, search_options(backend, row.size() <= 128));
+    const FlutterOptions o = search_options(backend, row.size() <= 128);
+    if (backend == EigenBackend::DenseEMatrix) {
+      AeroCache aero(r12::geometry(), row.size(), 0.0);
+      s = find_flutter(row, aero, o);
+    } else {
+      s = find_flutter(row, r12::geometry(), o);
+    }
     benchmark::DoNotOptimize(s.crossings.data());
   }
   state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;

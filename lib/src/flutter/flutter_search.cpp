@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "bladerow/aero/aero_interpolant.hpp"
 #include "flutter/crossing_refinement.hpp"
 #include "flutter/tracker.hpp"
 #include "structure/validation.hpp"
@@ -182,7 +183,10 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
 FlutterSummary find_flutter(const BladeRow& row, const CascadeGeometry& geometry,
                             const FlutterOptions& options, const AeroOptions& aero_options) {
   row.validate();
-  AeroCache aero(geometry, row.size(), row.blades.front().a, aero_options);
+  options.validate();
+  AeroCache aero(interpolated_whitehead_aero(geometry, row.size(), row.blades.front().a,
+                                             options.locus.k_min, options.locus.k_max,
+                                             aero_options));
   return find_flutter(row, aero, options);
 }
 

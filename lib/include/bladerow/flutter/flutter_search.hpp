@@ -106,7 +106,9 @@ struct FlutterSummary {
 FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero,
                             const FlutterOptions& options = {});
 
-/// The same with Whitehead's theory for `geometry`, tables about blade 0's elastic axis.
+/// The same with Whitehead's theory for `geometry`, tables about blade 0's elastic axis, read
+/// from a Chebyshev interpolant in ln k over the search range (aero/aero_interpolant.hpp,
+/// relative error <= 1e-10): the search costs a few dozen direct tables, not hundreds.
 FlutterSummary find_flutter(const BladeRow& row, const CascadeGeometry& geometry,
                             const FlutterOptions& options = {},
                             const AeroOptions& aero_options = {});
