@@ -3,12 +3,14 @@
 #include <Eigen/Eigenvalues>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "bladerow/fast/least_stable_eigen.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/dof_model.hpp"
 #include "flutter/spectral_model_impl.hpp"
+#include "linalg/dense_eigen.hpp"
 #include "solvers/mode_builder.hpp"
 #include "solvers/model_blocks.hpp"
 
@@ -53,21 +55,17 @@ class DensePhysicalModel final : public SpectralModel {
   ModeSet solve(int group, double k, const AeroTable& table) const override {
     check_group(group, 1, "dense-physical");
     const PhysicalSystem system = assemble_physical(row_, table);
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> solver(system.H, true);
-    if (solver.info() != Eigen::Success) {
-      std::ostringstream os;
-      os << "dense-physical: the complex Schur decomposition did not converge at k = " << k;
-      throw std::runtime_error(os.str());
-    }
+    // LAPACK's zgeev (linalg/dense_eigen.hpp); a failure is a LapackError naming the routine.
+    DenseEigenDecomposition eig = dense_eigen(system.H, EigenvectorSides::Right);
     ModeSet set;
     set.k = k;
-    set.vectors = solver.eigenvectors();
+    set.vectors = std::move(eig.right);
     for (Eigen::Index j = 0; j < set.vectors.cols(); ++j) {
       set.vectors.col(j) /= set.vectors.col(j).norm();
     }
     const Eigen::MatrixXcd y = to_waves() * set.vectors;
     for (Eigen::Index j = 0; j < set.vectors.cols(); ++j) {
-      const cd g = solver.eigenvalues()(j);
+      const cd g = eig.values(j);
       set.gamma.push_back(g);
       set.frequency.push_back(frequency_from_gamma(g));
       set.dominant_r.push_back(dominant_wave(y.col(j), row_.size(), d_));
