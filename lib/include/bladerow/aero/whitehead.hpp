@@ -27,7 +27,9 @@ AeroCoefficients cascade_coefficients(const CascadeGeometry& geometry, double k,
                                       double elastic_axis, const AeroOptions& options = {});
 
 /// Coefficients for beta_r = 2 pi r / N, r = 0 .. N-1 (N >= 1): the per-r table the
-/// blade-row solvers consume.
+/// blade-row solvers consume. The beta-independent terms (the isolated blade's upstream
+/// functional, the far-field tail, the near-region phase factors) are computed once for all r.
+/// For many k on one row, see aero_interpolant.hpp.
 std::vector<AeroCoefficients> cascade_coefficients_all(const CascadeGeometry& geometry, double k,
                                                        int blades, double elastic_axis,
                                                        const AeroOptions& options = {});
