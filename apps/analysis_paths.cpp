@@ -1,5 +1,6 @@
 #include "analysis_paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,9 +30,10 @@ std::string needs(double bytes, const SolverSpec& s) {
 
 }  // namespace
 
-// Measured peaks (resident set of `bladerow run`, N = 128 .. 512 coupled, docs/app.md): the
-// dense E-matrix eigen-solve with vectors ~9 n x n complex matrices besides the modes; the
-// dense response ~4 (system, LU, the E-matrix products); the Schur sweep ~5.
+// From the peak resident set of `bladerow run` at N d = 1024 (torsion-only, mistuned): the
+// dense E-matrix eigen-solve with vectors 198 MB = the modes (75 MB) + 7.4 n x n complex
+// matrices (counted as 9); the dense E-matrix response 173 MB = 10.3 matrices (counted as 11:
+// the system, its LU, the E-matrix products); the Schur sweep H, T, U and work (counted as 5).
 double dense_eigen_bytes(int blades, DofModel dof) {
   const double n = unknowns(blades, dof);
   return 9.0 * kComplexBytes * n * n + modes_bytes(blades, n);
@@ -39,7 +41,7 @@ double dense_eigen_bytes(int blades, DofModel dof) {
 
 double dense_response_bytes(int blades, DofModel dof) {
   const double n = unknowns(blades, dof);
-  return 4.0 * kComplexBytes * n * n;
+  return 11.0 * kComplexBytes * n * n;
 }
 
 double schur_sweep_bytes(int blades, DofModel dof) {
@@ -130,8 +132,8 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
     double bytes = 0.0;
     std::string what;
     if (spec.dense_formulation() || spec.forced == SolverChoice::Dense) {
-      bytes = run.response->refine ? dense_eigen_bytes(n_blades, run.dof)
-                                   : dense_response_bytes(n_blades, run.dof);
+      bytes = std::max(dense_response_bytes(n_blades, run.dof),
+                       run.response->refine ? dense_eigen_bytes(n_blades, run.dof) : 0.0);
       what = "[response] with solver.method " + method + " is a dense LU of " + size +
              (run.response->refine ? " (and a dense eigen-solve for the refinement)" : "") +
              " per frequency: " + needs(bytes, spec) + "; use automatic";

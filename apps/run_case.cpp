@@ -506,7 +506,7 @@ constexpr double kPeakToleranceLarge = 1e-9;
 // Evaluations of one refine_peak (9 grid points, 3 golden sections), for the cost model and
 // the progress estimate.
 constexpr double kPeakSolvesResonances = 50.0;
-constexpr double kPeakSolvesLarge = 55.0;
+constexpr double kPeakSolvesLarge = 85.0;
 
 int peak_dofs(DofModel dof) {
   return dof == DofModel::Coupled ? 2 : 1;

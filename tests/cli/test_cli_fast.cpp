@@ -46,14 +46,16 @@ AeroTable rotor_table(double k, int blades) {
 }
 
 /// Runs `toml` (written as case.toml in a scratch folder) into DIR/out; returns DIR/out.
+/// `err` (if given) gets stderr.
 std::string run_case(const std::string& tag, const std::string& toml,
-                     const std::vector<std::string>& extra = {"-q"}) {
+                     const std::vector<std::string>& extra = {"-q"}, std::string* err = nullptr) {
   const std::string dir = scratch_dir(tag);
   write_file(dir + "/case.toml", toml);
   std::vector<std::string> args = {"run", dir + "/case.toml", "-o", dir + "/out"};
   args.insert(args.end(), extra.begin(), extra.end());
   const Result r = run_cli(args);
   EXPECT_EQ(r.status, 0) << r.err;
+  if (err != nullptr) *err = r.err;
   return dir + "/out";
 }
 
@@ -130,7 +132,7 @@ mistuning = { kind = "rogue-blade", blade = 3, level = 0.03 }
     const std::string dir = out + "/" + e.name;
     const Table t = read_table(dir + "/response.csv");
     EXPECT_EQ(t.rows.size() % 56, 0u);
-    expect_response_rows(t, e.row, table, 1.2, false, 97);
+    expect_response_rows(t, e.row, table, 1.2, false, 331);
     expect_response_rows(read_table(dir + "/response_tuned.csv"), tuned, table, 1.2, true, 97);
     expect_peaks_match(dir, e.row, table);
     const std::string run = run_json(json, e.name);
@@ -259,6 +261,7 @@ modes = { count = 4 }
 TEST(CliFast, ResponseAboveFormerCapThroughKrylov) {
   constexpr int kBlades = 4100;
   const auto t0 = std::chrono::steady_clock::now();
+  std::string err;
   const std::string out = run_case("n4100", rotor_row(kBlades) + R"(
 [mistuning]
 kind = "random-normal"
@@ -272,10 +275,15 @@ engine_orders = [11]
 omega_min = 0.985
 omega_max = 1.015
 points = 5
-)");
+)",
+                                   {}, &err);  // not quiet: progress on stderr
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RecordProperty("tool_seconds", std::to_string(seconds));
+  // Progress: a plain line every 5 s once the run has taken a second (stderr is a file here).
+  if (seconds > 2.0) {
+    EXPECT_NE(err.find("bladerow: "), std::string::npos) << "no progress line:\n" << err;
+  }
   const std::string json = slurp(out + "/results.json");
   EXPECT_NE(json.find("\"response\": \"krylov ("), std::string::npos);
   EXPECT_NE(json.find("\"not_converged\": 0"), std::string::npos);
