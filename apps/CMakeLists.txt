@@ -7,7 +7,10 @@ add_executable(bladerow_cli ${BLADEROW_CLI_SOURCES})
 set_target_properties(bladerow_cli PROPERTIES OUTPUT_NAME bladerow)
 # Case files are TOML, read with toml++ (Debian: libtomlplusplus-dev).
 find_package(tomlplusplus 3 REQUIRED)
-target_link_libraries(bladerow_cli PRIVATE bladerow::bladerow bladerow_warnings tomlplusplus::tomlplusplus)
+# Threads: the progress heartbeat (progress.hpp).
+find_package(Threads REQUIRED)
+target_link_libraries(bladerow_cli PRIVATE bladerow::bladerow bladerow_warnings tomlplusplus::tomlplusplus
+                                           Threads::Threads)
 target_compile_definitions(bladerow_cli PRIVATE
   BLADEROW_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_results.py")
 include(GNUInstallDirs)

@@ -15,9 +15,10 @@ extern "C" void on_signal(int) {
   g_interrupted = 1;
 }
 
-constexpr double kShowAfter = 1.0;    // seconds before anything is shown
-constexpr double kTtyPeriod = 0.1;    // bar redraw period
-constexpr double kPlainPeriod = 5.0;  // plain line period
+constexpr double kShowAfter = 1.0;                           // seconds before anything is shown
+constexpr double kTtyPeriod = 0.1;                           // bar redraw period
+constexpr double kPlainPeriod = 5.0;                         // plain line period
+constexpr auto kHeartbeat = std::chrono::milliseconds(100);  // background redraw check
 
 }  // namespace
 
@@ -35,9 +36,28 @@ Progress::Progress(bool quiet, double total_units)
       tty_(isatty(STDERR_FILENO) != 0),
       total_(std::max(total_units, 1.0)),
       start_(std::chrono::steady_clock::now()),
-      last_(start_) {}
+      last_(start_) {
+  if (quiet_) return;
+  heartbeat_ = std::thread([this] {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!stop_) {
+      wake_.wait_for(lock, kHeartbeat);
+      if (!stop_) draw(false);
+    }
+  });
+}
+
+void Progress::stop_heartbeat() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  if (heartbeat_.joinable()) heartbeat_.join();
+}
 
 Progress::~Progress() {
+  stop_heartbeat();
   if (shown_ && tty_) {
     std::fputs("\r\033[K", stderr);
     std::fflush(stderr);
@@ -45,17 +65,20 @@ Progress::~Progress() {
 }
 
 void Progress::stage(const std::string& text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
   stage_ = text;
   draw(false);
 }
 
 void Progress::advance(double units) {
-  done_ += units;
   if (g_interrupted) throw Interrupted();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  done_ += units;
   draw(false);
 }
 
 void Progress::finish() {
+  stop_heartbeat();
   if (shown_ && tty_) {
     std::fputs("\r\033[K", stderr);
     std::fflush(stderr);
