@@ -497,10 +497,10 @@ ResponsePeak refine_peak(const ResponseFn& response, const std::vector<double>& 
   return p.amplitude >= grid_peak.amplitude ? p : grid_peak;
 }
 
-// Golden-section tolerance of the peak search (relative to omega): 1e-13 when the grid is refined
-// around every resonance (undamped peaks are ~|mu_j| wide), 1e-9 for rows without computed
-// resonances (their peak searches cost a large-row solve each; (1e-9 / 1e-5)^2 = 1e-8 relative
-// error in the amplitude of a peak 1e-5 wide).
+// Golden-section tolerance of the peak search (relative to omega): 1e-13 for rows of N d <= 512
+// (undamped peaks are ~|mu_j| wide), 1e-9 for larger rows without computed resonances (their
+// peak searches cost a large-row solve each; (1e-9 / 1e-5)^2 = 1e-8 relative error in the
+// amplitude of a peak 1e-5 wide).
 constexpr double kPeakToleranceResonances = 1e-13;
 constexpr double kPeakToleranceLarge = 1e-9;
 // Evaluations of one refine_peak (9 grid points, 3 golden sections), for the cost model and
@@ -554,8 +554,11 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
   const bool resonances = solver.has_resonances();
   const std::vector<double> first_grid =
       resonances ? response_grid(a, solver.resonances()) : uniform_grid(a);
+  const bool fine_peaks =
+      resonances ||
+      static_cast<long long>(run.blades) * dofs_per_blade(run.dof) <= kAllResonancesMaxUnknowns;
   const double peak_solves =
-      (resonances ? kPeakSolvesResonances : kPeakSolvesLarge) * peak_dofs(run.dof);
+      (fine_peaks ? kPeakSolvesResonances : kPeakSolvesLarge) * peak_dofs(run.dof);
   const double orders = static_cast<double>(a.engine_orders.size());
   solver.prepare(static_cast<long>(
       orders * (first_grid.size() * (resonances || !a.refine ? 1 : 3) + peak_solves)));
@@ -627,7 +630,7 @@ void run_response(const RunSpec& run, const BladeRow& row, FlutterEngine& engine
     j.value("tuned_frequencies", static_cast<long>(tuned_grid.size()));
     j.begin_array("peaks");
     progress.stage(prefix(run) + "response R = " + std::to_string(R) + ": peaks");
-    const double tolerance = resonances ? kPeakToleranceResonances : kPeakToleranceLarge;
+    const double tolerance = fine_peaks ? kPeakToleranceResonances : kPeakToleranceLarge;
     const auto peak = [&](const char* which, const char* dof_name, ResponseDof dof,
                           const ResponseFn& fn, const std::vector<double>& g, const Curve& curve) {
       const ResponsePeak p = refine_peak(fn, g, curve, dof, tolerance);
