@@ -255,6 +255,16 @@ modes = { count = 4 }
 
 // ---- above the former cap ---------------------------------------------------------------------
 
+// The 65536-blade examples (examples/large, run by hand: minutes) are admissible as shipped.
+TEST(CliFast, LargeExamplesValidate) {
+  for (const char* name : {"response_65536", "modes_65536"}) {
+    const Result r = run_cli(
+        {"validate", std::string(BLADEROW_SOURCE_DIR) + "/examples/large/" + name + ".toml"});
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_NE(r.out.find("N = 65536"), std::string::npos) << r.out;
+  }
+}
+
 // N = 4100 (the cap was 4096), every blade mistuned, a few frequencies: GMRES + KLU; every
 // written response satisfies the exact equations Z(gamma) X = -F_wake to 1e-10. Takes a few
 // seconds in Release (the aerodynamic table of 4100 phase angles is most of it).
