@@ -163,9 +163,9 @@ TEST(AeroCache, OneTablePerK) {
   EXPECT_EQ(s.branches, 4);
   // The locus solves each k once, for all 4 branches (a rejected trial step is kept, not
   // re-solved). The refinement may solve a cached k again: here the two blades' identical
-  // brackets take the same trial points.
+  // brackets take the same trial points (each a full solve or a local continuation).
   EXPECT_EQ(s.locus->eigen_solves, static_cast<int>(s.locus->k.size()));
-  EXPECT_GE(s.eigen_solves, calls);
+  EXPECT_GE(s.eigen_solves + s.local_solves, calls);
 }
 
 TEST(Sweep, MoveElasticAxisKeepsTheCentreOfGravity) {

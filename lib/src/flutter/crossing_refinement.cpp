@@ -1,8 +1,11 @@
 #include "flutter/crossing_refinement.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "flutter/branch_matching.hpp"
@@ -13,15 +16,62 @@ namespace {
 
 using cd = std::complex<double>;
 
+/// Inverse iteration with Rayleigh-quotient shifts from (predicted, start) on H (see the
+/// header); nullopt when it does not converge or lands too far from the prediction.
+std::optional<BranchSample> continue_locally(const SpectralModel& model, const Eigen::MatrixXcd& h,
+                                             double k, int group, cd predicted,
+                                             const Eigen::VectorXcd& start, double separation) {
+  constexpr int kMaxSteps = 8;
+  constexpr double kResidual = 1e-14;
+  const double h_norm = h.norm();
+  const Eigen::Index n = h.rows();
+  if (n == 0 || start.size() != n || !(h_norm > 0.0)) return std::nullopt;
+  Eigen::VectorXcd v = start / start.norm();
+  cd sigma = predicted;
+  double residual = INFINITY;
+  for (int step = 0; step < kMaxSteps && residual > kResidual; ++step) {
+    Eigen::MatrixXcd shifted = h;
+    shifted.diagonal().array() -= sigma;
+    Eigen::VectorXcd x = shifted.partialPivLu().solve(v);
+    const double norm = x.norm();
+    if (!std::isfinite(norm) || !(norm > 0.0)) break;  // sigma on an eigenvalue: keep v
+    v = x / norm;
+    const Eigen::VectorXcd hv = h * v;
+    sigma = v.dot(hv);  // Rayleigh quotient v^H H v (unit v)
+    residual = (hv - sigma * v).norm() / h_norm;
+  }
+  if (!(residual <= 1e3 * kResidual)) return std::nullopt;
+  if (!(std::abs(sigma - predicted) <= 0.25 * separation)) return std::nullopt;
+  BranchSample s;
+  s.k = k;
+  s.group = group;
+  s.gamma = sigma;
+  s.frequency = frequency_from_gamma(sigma);
+  s.vector = v;
+  s.dominant_r = model.dominant_wave(group, v);
+  s.separation = 0.0;  // unknown off the locus (never used as a bracket end's separation)
+  return s;
+}
+
 /// The branch at trial k, followed by continuity from the bracket [p, q] (k between them):
 /// predicted eigenvalue = linear interpolation of the ends, reference mode = the nearer end's.
 BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
-                    double k, const BranchSample& p, const BranchSample& q, int expected_modes,
-                    SolveCounters& counters, bool& ambiguous) {
-  ModeSet set = solve_group(model, aero, p.group, k, expected_modes, counters);
+                    double k, const BranchSample& p, const BranchSample& q, double separation,
+                    int expected_modes, SolveCounters& counters, bool& ambiguous) {
   const double t = (k - p.k) / (q.k - p.k);
   const cd predicted = p.gamma + t * (q.gamma - p.gamma);
   const BranchSample& nearer = std::abs(k - p.k) <= std::abs(k - q.k) ? p : q;
+  const Eigen::MatrixXcd h = model.group_matrix(p.group, aero.table(k));
+  if (h.size() > 0) {
+    std::optional<BranchSample> local =
+        continue_locally(model, h, k, p.group, predicted, nearer.vector, separation);
+    if (local) {
+      ++counters.local_solves;
+      ambiguous = false;
+      return std::move(*local);
+    }
+  }
+  ModeSet set = solve_group(model, aero, p.group, k, expected_modes, counters);
   const SingleMatch m = match_one(predicted, nearer.vector, set, options.tracking);
   ambiguous = m.ambiguous;
   return sample_of(set, m.index);
@@ -48,6 +98,10 @@ BranchSample sample_of(const ModeSet& set, int b) {
   s.frequency = set.frequency[static_cast<std::size_t>(b)];
   s.dominant_r = set.dominant_r[static_cast<std::size_t>(b)];
   s.vector = set.vectors.col(b);
+  s.separation = INFINITY;
+  for (int j = 0; j < set.size(); ++j) {
+    if (j != b) s.separation = std::min(s.separation, std::abs(set.gamma[j] - s.gamma));
+  }
   return s;
 }
 
@@ -56,6 +110,8 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
                                 int expected_modes, double mu_tolerance, int max_iterations,
                                 SolveCounters& counters) {
   const double bracket_lo = lo.k, bracket_hi = hi.k;
+  // The branch's isolation at the bracket ends bounds how far a continuation may land.
+  const double separation = std::min(lo.separation, hi.separation);
   // Brent (1973), "zero": b is the best point, c the contrapoint (f(b) f(c) < 0 in the sense
   // of the classes <= 0 / > 0), a the previous b; d the last step and e the one before.
   BranchSample b = std::move(hi), c = std::move(lo);
@@ -112,8 +168,8 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
     }
     const double k_next = b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol));
     bool was_ambiguous = false;
-    BranchSample next =
-        follow(model, aero, options, k_next, b, c, expected_modes, counters, was_ambiguous);
+    BranchSample next = follow(model, aero, options, k_next, b, c, separation, expected_modes,
+                               counters, was_ambiguous);
     ++iterations;
     if (was_ambiguous) ++ambiguous;
     a = std::move(b);

@@ -17,6 +17,9 @@ struct BranchSample {
   ComplexFrequency frequency;
   int dominant_r = 0;
   Eigen::VectorXcd vector;  ///< group-local unit mode vector (spectral_model.hpp)
+  /// Distance to the nearest other eigenvalue of the group at this k (+inf when alone); set
+  /// for locus points, what the local continuation is checked against.
+  double separation = 0.0;
 
   double mu_bar() const { return frequency.mu_bar; }
 };
@@ -29,6 +32,16 @@ BranchSample sample_of(const ModeSet& set, int b);
 /// nu_bar, speed, mu_bar, gamma, mode, iterations, ambiguous_matches, converged and the bracket of
 /// the returned crossing; branch and direction are the caller's.
 /// The crossing's mode is built (model.mode) at the returned point.
+///
+/// Trial points. Where the model has a group matrix H_g(k) (tuned, periodic, dense physical),
+/// the branch is continued to the trial k by inverse iteration from the prediction (linear
+/// interpolation of gamma between the bracket ends, the nearer end's vector): shift sigma_0 =
+/// the prediction, then Rayleigh-quotient shifts sigma = v^H H v, until the residual
+/// ||H v - sigma v|| <= 1e-14 ||H||_F (one LU of the group matrix per step, instead of its full
+/// eigen-solve). The point is accepted only when it converged and |gamma - prediction| is below
+/// a quarter of the smaller bracket end's separation (the distance to that end's nearest other
+/// eigenvalue), so that it cannot be another branch; otherwise the group is solved in full and
+/// matched as before (branch_tracking.hpp's rules).
 FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
                                 const RootLocusOptions& options, BranchSample lo, BranchSample hi,
                                 int expected_modes, double mu_tolerance, int max_iterations,

@@ -21,7 +21,7 @@ namespace {
 using cd = std::complex<double>;
 
 /// argmax_r |Y_r| (norm over the DOFs) of stacked wave amplitudes y (length N d).
-int dominant_wave(const Eigen::Ref<const Eigen::VectorXcd>& y, int blades, int d) {
+int dominant_of(const Eigen::Ref<const Eigen::VectorXcd>& y, int blades, int d) {
   int best = 0;
   double best_norm = -1.0;
   for (int r = 0; r < blades; ++r) {
@@ -68,9 +68,18 @@ class DensePhysicalModel final : public SpectralModel {
       const cd g = eig.values(j);
       set.gamma.push_back(g);
       set.frequency.push_back(frequency_from_gamma(g));
-      set.dominant_r.push_back(dominant_wave(y.col(j), row_.size(), d_));
+      set.dominant_r.push_back(dominant_of(y.col(j), row_.size(), d_));
     }
     return set;
+  }
+
+  Eigen::MatrixXcd group_matrix(int group, const AeroTable& table) const override {
+    check_group(group, 1, "dense-physical");
+    return assemble_physical(row_, table).H;
+  }
+
+  int dominant_wave(int, const Eigen::VectorXcd& x) const override {
+    return dominant_of(to_waves() * x, row_.size(), d_);
   }
 
   Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {

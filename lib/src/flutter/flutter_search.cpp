@@ -171,6 +171,7 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   summary.uncertified_solves = model->uncertified_solves();
   summary.certified = summary.all_branches || summary.uncertified_solves == 0;
   summary.eigen_solves = counters.eigen_solves;
+  summary.local_solves = counters.local_solves;
   summary.eigen_seconds = counters.eigen_seconds;
   summary.aero_evaluations = aero.evaluations() - aero_evaluations;
   summary.aero_seconds = aero.seconds() - aero_seconds;

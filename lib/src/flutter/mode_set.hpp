@@ -11,6 +11,7 @@ namespace bladerow::detail {
 /// Running cost counters of one search.
 struct SolveCounters {
   int eigen_solves = 0;  ///< whole-row solves (every group at one k) and single-group solves
+  int local_solves = 0;  ///< single-branch continuations (crossing_refinement.hpp)
   double eigen_seconds = 0.0;
 };
 

@@ -119,6 +119,18 @@ class PeriodicModel final : public SpectralModel {
     return set;
   }
 
+  Eigen::MatrixXcd group_matrix(int rho, const AeroTable& table) const override {
+    check_group(rho, groups_, "periodic");
+    check_table(table);
+    return block(rho, table);
+  }
+
+  int dominant_wave(int rho, const Eigen::VectorXcd& u) const override {
+    Eigen::Index best = 0;
+    group_waves(rho, u).rowwise().norm().maxCoeff(&best);
+    return wave(rho, static_cast<int>(best));
+  }
+
   Eigenmode mode(int rho, const AeroTable&, cd gamma, const Eigen::VectorXcd& u) const override {
     check_group(rho, groups_, "periodic");
     Eigen::MatrixXcd blades = Eigen::MatrixXcd::Zero(n_, 2);

@@ -66,6 +66,14 @@ class SpectralModel {
   /// Subset solves so far that could not certify that every eigenvalue with mu_bar > 0 was
   /// among those returned (always 0 when all_branches()).
   virtual int uncertified_solves() const { return 0; }
+  /// The group's matrix at the table's k: its eigenvalues are the group's gamma and its
+  /// eigenvectors the group-local vectors. Empty when the back-end has none (a user strategy,
+  /// the least-stable subset); the crossing refinement then re-solves the whole group.
+  virtual Eigen::MatrixXcd group_matrix(int /*group*/, const AeroTable& /*table*/) const {
+    return {};
+  }
+  /// argmax_r |Y_r| of a group-local vector (0 when group_matrix is empty).
+  virtual int dominant_wave(int /*group*/, const Eigen::VectorXcd& /*local*/) const { return 0; }
   /// The normalised mode (eigenmode.hpp) of `group` with eigenvalue gamma and local vector u.
   virtual Eigenmode mode(int group, const AeroTable& table, std::complex<double> gamma,
                          const Eigen::VectorXcd& local) const = 0;

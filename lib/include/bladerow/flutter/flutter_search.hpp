@@ -78,8 +78,11 @@ struct FlutterSummary {
   /// Branches with mu_bar > 0 at k_max (the low-speed end).
   std::vector<int> unstable_at_k_max;
 
-  int locus_points = 0;      ///< k values in the traced locus
-  int eigen_solves = 0;      ///< locus + refinement
+  int locus_points = 0;  ///< k values in the traced locus
+  int eigen_solves = 0;  ///< full eigen-solves (of the row or of one block): locus + refinement
+  /// Refinement trial points reached by continuing one branch (inverse iteration with
+  /// Rayleigh-quotient shifts on its block, one LU per step) instead of a full eigen-solve.
+  int local_solves = 0;
   int aero_evaluations = 0;  ///< tables computed during this call (cache misses)
   int ambiguous_steps = 0;   ///< locus steps accepted while ambiguous
   double eigen_seconds = 0.0, aero_seconds = 0.0, total_seconds = 0.0;
