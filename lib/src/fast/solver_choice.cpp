@@ -108,15 +108,16 @@ SolverPlan choose_solver(const BladeRow& row, SolveRequest request, int frequenc
       break;
     case SolveRequest::Sweep: {
       // Cost model from bench/RESULTS.md (bench_fast_sweep BM_SweepSchur / BM_SweepKrylov, one
-      // thread; n here is N d). Schur path: the Schur form of H (LAPACK zgees) ~4e-9 n^3 +
-      // 3e-7 n^2 s once, then ~5e-10 n^2 + 2.5e-8 n s per frequency (blocked back substitution,
-      // X = U Y, output); Krylov path: GMRES + KLU refactorisation ~1e-6 N s per frequency,
-      // divided by the sweep's threads (the Schur path runs on one). Coupled rows, one thread:
-      // Schur pays from ~70 frequencies on at N = 28, ~190 at N = 56, ~740 at N = 112.
+      // thread; n here is N d). Schur path: the Schur form of H (LAPACK zgees) ~3.3e-9 n^3 +
+      // 3.5e-7 n^2 s once, then ~4e-10 n^2 + 2.5e-8 n s per frequency (blocked back
+      // substitution, X = U Y, output); Krylov path: GMRES + KLU refactorisation ~1e-6 N s per
+      // frequency, divided by the sweep's threads (the Schur path runs on one). Coupled rows,
+      // one thread: Schur pays from ~65 frequencies on at N = 28, ~190 at N = 56, ~630 at
+      // N = 112.
       const double nd = static_cast<double>(n), f = static_cast<double>(frequencies);
       const double krylov = 1e-6 * (nd / d) * f / std::max(1, threads);
       const double schur =
-          4e-9 * nd * nd * nd + 3e-7 * nd * nd + (5e-10 * nd * nd + 2.5e-8 * nd) * f;
+          3.3e-9 * nd * nd * nd + 3.5e-7 * nd * nd + (4e-10 * nd * nd + 2.5e-8 * nd) * f;
       if (n <= 512 && frequencies >= 4 && schur < krylov) {
         plan.solver = SolverChoice::Schur;
         plan.reason = std::to_string(frequencies) + " frequencies amortise one Schur form";
