@@ -1,9 +1,10 @@
 // The 10 least stable eigenvalues (largest mu_bar) of a row with every blade randomly
 // mistuned (bench_fast_common.hpp): shift-invert Arnoldi (ARPACK) on the FFT/GMRES/KLU
 // operator (least_stable_eigen.hpp; default options but max_shifts, see below) against the
-// dense full eigen-solve of the physical formulation (solvers/eigen_solve.hpp). Setup included in
-// both. Also all eigenvalues of a row with m = 1 and 4 rogue blades by the secular equation
-// (secular_eigen.hpp) against the dense solve.
+// dense full eigen-solve of the physical formulation (solvers/eigen_solve.hpp: LAPACK zgeev;
+// the E-matrix form on Eigen's solver for comparison). Setup included in both. Also all eigenvalues
+// of a row with m = 1 and 4 rogue blades by the secular equation (secular_eigen.hpp) against the
+// dense solve.
 #include <benchmark/benchmark.h>
 
 #include "bench_fast_common.hpp"
@@ -105,6 +106,19 @@ void BM_SecularAll(benchmark::State& state) {
   state.counters["complete"] = s.complete ? 1 : 0;
 }
 
+// The E-matrix form (eq. 10-12) on Eigen's ComplexEigenSolver, the reference that stays
+// independent of LAPACK, beside BM_DenseEigen (physical form, LAPACK zgeev).
+void BM_DenseEigenEMatrix(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row = random_row(n);
+  const AeroTable& t = table(n);
+  for (auto _ : state) {
+    EigenResult out = eigen_e_matrix(row, t);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["N"] = n;
+}
+
 void BM_DenseEigenRogue(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const BladeRow row = rogue_row(n, static_cast<int>(state.range(1)));
@@ -151,6 +165,7 @@ BENCHMARK(BM_LeastStableAxes)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseEigenEMatrix)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)
     ->Arg(512)
     ->Arg(1024)

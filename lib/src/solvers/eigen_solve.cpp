@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "linalg/dense_eigen.hpp"
+#include "linalg/dense_product.hpp"
 #include "solvers/mode_builder.hpp"
 #include "solvers/model_blocks.hpp"
 
@@ -33,8 +34,15 @@ EigenPairs eigen_pairs(const Eigen::MatrixXcd& m, Formulation formulation) {
 EigenResult solve_eigen(const AeroelasticSystem& system) {
   const Eigen::MatrixXcd& m = system.op.dense();
   const EigenPairs pairs = eigen_pairs(m, system.formulation);
-  const Eigen::MatrixXcd x = system.to_blades * pairs.vectors;
-  const Eigen::MatrixXcd y = system.to_waves * pairs.vectors;
+  Eigen::MatrixXcd x(system.to_blades.rows(), pairs.vectors.cols());
+  Eigen::MatrixXcd y(system.to_waves.rows(), pairs.vectors.cols());
+  if (system.formulation == Formulation::EMatrix) {  // all Eigen, as above
+    x.noalias() = system.to_blades * pairs.vectors;
+    y.noalias() = system.to_waves * pairs.vectors;
+  } else {  // two O(n^3) products, as costly as Eigen's eigen-solve itself: BLAS
+    detail::dense_product(system.to_blades, pairs.vectors, x);
+    detail::dense_product(system.to_waves, pairs.vectors, y);
+  }
   EigenResult result;
   result.modes.reserve(static_cast<std::size_t>(m.rows()));
   for (Eigen::Index j = 0; j < m.rows(); ++j) {

@@ -55,8 +55,12 @@ PhysicalSystem assemble_physical(const BladeRow& row, const AeroTable& table) {
     sys.F_wake = f_full(keep, Eigen::all);
   }
 
-  sys.H = sys.D + sys.G * sys.A_phys;  // (10'): (D + G A_phys) X - gamma X = -G F_wake
-  sys.wake_rhs = -(sys.G * sys.F_wake);
+  // (10'): (D + G A_phys) X - gamma X = -G F_wake. G is diagonal (section_matrices.hpp): row
+  // scalings, O((N d)^2), instead of dense O((N d)^3) products.
+  const auto g = sys.G.diagonal().asDiagonal();
+  sys.H = sys.D;
+  sys.H.noalias() += g * sys.A_phys;
+  sys.wake_rhs = -(g * sys.F_wake);
   return sys;
 }
 
