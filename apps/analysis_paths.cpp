@@ -1,8 +1,11 @@
 #include "analysis_paths.hpp"
 
+#include "flutter_engine.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace bladerow::cli {
 namespace {
@@ -145,11 +148,31 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
     if (bytes > limit) out.push_back({"response", what});
   }
 
-  // The flutter search, root locus and sweeps: every eigenvalue at every k, dense unless the
-  // row is tuned ("dense: must fit in memory"; structured eigen-solvers plug in here).
-  const bool sweep_mistunes = run.sweep && run.sweep->parameter == SweepParameter::MistuningLevel;
-  if (eigen_searches && (!tuned_eigen(run, row) || sweep_mistunes)) {
-    const double bytes = dense_eigen_bytes(n_blades, run.dof);
+  // The flutter search, root locus and sweeps: the library's eigen path for each row they
+  // solve (flutter/eigen_strategy.hpp: tuned and periodic rows in small blocks, the
+  // least-stable subset above N d = 512 under automatic); only the dense paths need memory.
+  if (eigen_searches) {
+    const EigenStrategy strategy = make_eigen_strategy(flutter_backend(run.solver));
+    std::vector<BladeRow> rows{row};
+    if (run.sweep) {
+      for (double v : run.sweep->values) {
+        try {
+          rows.push_back(sweep_row(run, run.sweep->parameter, v));
+        } catch (const std::invalid_argument&) {
+          // An inadmissible sweep is reported by the sweep's own checks.
+        }
+      }
+    }
+    bool dense = false;
+    for (const BladeRow& r : rows) {
+      try {
+        const std::string path = describe_eigen_path(r, strategy).path;
+        dense = dense || path == "dense-physical" || path == "dense-e-matrix";
+      } catch (const std::invalid_argument&) {
+        // A forced path that does not apply is reported by the solver.method checks.
+      }
+    }
+    const double bytes = dense ? dense_eigen_bytes(n_blades, run.dof) : 0.0;
     if (bytes > limit) {
       const char* key = run.flutter ? "flutter" : run.rootlocus ? "rootlocus" : "sweep";
       out.push_back({key, std::string("[") + key +

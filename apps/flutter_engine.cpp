@@ -53,6 +53,20 @@ std::string status_line(const FlutterOutcome& o, const KRange& range) {
 
 }  // namespace
 
+EigenBackend flutter_backend(SolverMethod method) {
+  switch (method) {
+    case SolverMethod::Automatic:
+      return EigenBackend::Automatic;
+    case SolverMethod::EMatrix:
+      return EigenBackend::DenseEMatrix;
+    case SolverMethod::Physical:
+      return EigenBackend::DensePhysical;
+    case SolverMethod::Tuned:
+      return EigenBackend::Tuned;
+  }
+  return EigenBackend::Automatic;
+}
+
 std::string FlutterEngine::eigen_solver_name(SolverMethod method, const BladeRow& row) {
   switch (method) {
     case SolverMethod::Automatic:
@@ -104,21 +118,7 @@ struct FlutterEngine::Impl {
     o.k_max = range.k_max;
     o.k_points = range.k_points;
     o.spacing = range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
-    EigenBackend backend = EigenBackend::Automatic;
-    switch (method) {
-      case SolverMethod::Automatic:
-        backend = EigenBackend::Automatic;
-        break;
-      case SolverMethod::EMatrix:
-        backend = EigenBackend::DenseEMatrix;
-        break;
-      case SolverMethod::Physical:
-        backend = EigenBackend::DensePhysical;
-        break;
-      case SolverMethod::Tuned:
-        backend = EigenBackend::Tuned;
-        break;
-    }
+    const EigenBackend backend = flutter_backend(method);
     o.eigen = make_eigen_strategy(backend);
     return o;
   }

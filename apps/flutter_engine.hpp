@@ -17,6 +17,7 @@
 
 #include "bladerow/aero/cascade_geometry.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "bladerow/flutter/eigen_strategy.hpp"
 #include "bladerow/solvers/aero_table.hpp"
 #include "bladerow/solvers/eigenmode.hpp"
 #include "bladerow/structure/blade_row.hpp"
@@ -64,6 +65,9 @@ struct FlutterOutcome {
   int groups = 1;      ///< independent blocks the branches were tracked in
   std::string report;  ///< one line
 };
+
+/// The library back-end of the root locus / flutter search for a case's solver.method.
+EigenBackend flutter_backend(SolverMethod method);
 
 class FlutterEngine {
  public:

@@ -446,8 +446,10 @@ const BadCase kBadCases[] = {
                  30000),
      {"modes: [modes] with solver.method 'e-matrix' is a dense eigen-solve of N d = 30000",
       "response: [response] with solver.method 'e-matrix' is a dense LU of N d = 30000"}},
+    // Forced dense: under automatic this row (no period) takes the least-stable subset path.
     {"DenseFlutterTooLarge",
-     with_blades(flutter_base("[mistuning]\nkind = \"rogue-blade\"\nlevel = 0.01\nblade = 3\n"),
+     with_blades(flutter_base("[mistuning]\nkind = \"rogue-blade\"\nlevel = 0.01\nblade = 3\n"
+                              "[solver]\nmethod = \"physical\"\n"),
                  20000),
      {kC + "12: flutter: [flutter] solves every eigenvalue at each k by a dense eigen-solve of "
            "N d = 20000"}},

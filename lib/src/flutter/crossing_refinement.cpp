@@ -199,11 +199,18 @@ double estimate_speed(const BranchSample& lo, const BranchSample& hi) {
 }
 
 FlutterCrossing estimate_crossing(const SpectralModel& model, AeroCache& aero,
-                                  const BranchSample& lo, const BranchSample& hi) {
+                                  const BranchSample& lo, const BranchSample& hi, bool with_shape) {
   const double f0 = lo.mu_bar(), f1 = hi.mu_bar();
   const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
   const BranchSample& nearer = t <= 0.5 ? lo : hi;
-  FlutterCrossing c = from_sample(model, aero, nearer);
+  FlutterCrossing c;
+  if (with_shape) {
+    c = from_sample(model, aero, nearer);
+  } else {
+    c.mode.gamma = nearer.gamma;
+    c.mode.frequency = nearer.frequency;
+    c.mode.dominant_r = nearer.dominant_r;
+  }
   c.k = lo.k + t * (hi.k - lo.k);
   c.gamma = lo.gamma + t * (hi.gamma - lo.gamma);
   c.mu_bar = 0.0;

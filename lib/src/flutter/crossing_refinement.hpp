@@ -49,8 +49,9 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
 
 /// The linear estimate of the crossing from the bracket alone (not refined; converged = false),
 /// with the nearer end's mode.
+/// with_shape false: the mode's gamma, frequency and dominant_r only (no N x 2 shapes).
 FlutterCrossing estimate_crossing(const SpectralModel& model, AeroCache& aero,
-                                  const BranchSample& lo, const BranchSample& hi);
+                                  const BranchSample& lo, const BranchSample& hi, bool with_shape);
 
 /// The linear estimate of the crossing's speed alone (no mode).
 double estimate_speed(const BranchSample& lo, const BranchSample& hi);

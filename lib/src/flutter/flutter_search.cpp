@@ -51,6 +51,10 @@ double FlutterSummary::flutter_speed() const {
 
 namespace {
 
+// Unrefined crossings of larger rows carry no mode shapes: a 4096-blade alternating row has
+// thousands of crossings, 256 KiB of shapes each (flutter_crossing.hpp).
+constexpr int kShapedEstimatesUpTo = 256;
+
 struct Bracket {
   int branch;
   int group_size;
@@ -140,7 +144,8 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
     FlutterCrossing crossing =
         refine ? detail::refine_crossing(*model, aero, options.locus, br.lo, br.hi, br.group_size,
                                          options.mu_tolerance, options.max_iterations, counters)
-               : detail::estimate_crossing(*model, aero, br.lo, br.hi);
+               : detail::estimate_crossing(*model, aero, br.lo, br.hi,
+                                           row.size() <= kShapedEstimatesUpTo);
     crossing.branch = br.branch;
     crossing.direction = direction;
     crossing.dominant_phases = dominant_phases(crossing.mode, options.dominant_phases);

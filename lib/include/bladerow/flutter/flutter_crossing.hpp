@@ -32,7 +32,10 @@ struct FlutterCrossing {
   /// V_F to ~1e-7; lower mu_tolerance for more.
   double k_uncertainty = 0.0;
   std::complex<double> gamma;  ///< eigenvalue at k_F
-  Eigenmode mode;              ///< the flutter mode: per-blade (h/b, alpha), waves, content
+  /// The flutter mode: per-blade (h/b, alpha), waves, content. For an unrefined estimate
+  /// (FlutterOptions::refine_all false) on a row of more than 256 blades only gamma, frequency
+  /// and dominant_r are filled (no N x 2 shapes; dominant_phases is then empty).
+  Eigenmode mode;
   /// The strongest travelling waves of the mode, largest |Y_r| first (at most
   /// FlutterOptions::dominant_phases; waves below 1e-8 of the largest are left out).
   std::vector<PhaseContent> dominant_phases;
