@@ -106,7 +106,11 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
       }
     }
   };
-  detail::LocusTrace trace = detail::trace_locus(*model, aero, options.locus, on_step, counters);
+  // Steps are halved only where an ambiguity could change a bracket (tracker.hpp), except on
+  // the dense E-matrix reference path, which keeps every branch continuous as in issue 5.
+  const bool stability_only = model->path() != ToString(EigenBackend::DenseEMatrix);
+  detail::LocusTrace trace =
+      detail::trace_locus(*model, aero, options.locus, on_step, counters, stability_only);
   RootLocus& locus = trace.locus;
 
   FlutterSummary summary;

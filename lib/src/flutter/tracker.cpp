@@ -68,6 +68,29 @@ void record(RootLocus& locus, const SpectralModel& model, AeroCache& aero,
   if (keep_modes) locus.modes.push_back(std::move(modes));
 }
 
+/// stability_only (tracker.hpp): an ambiguous match is forgiven when the branch's previous
+/// mu_bar and every new eigenvalue within twice the matched distance of its prediction (the
+/// candidates it could have been confused with) are on the same side of mu_bar = 0.
+void forgive_same_class(BranchMatch& match, const std::vector<cd>& predicted,
+                        const ModeSet& previous, const ModeSet& next) {
+  for (std::size_t i = 0; i < match.ambiguous.size(); ++i) {
+    if (!match.ambiguous[i]) continue;
+    const bool unstable = previous.frequency[i].mu_bar > 0.0;
+    const auto j = static_cast<std::size_t>(match.index[i]);
+    const double reach = 2.0 * std::abs(next.gamma[j] - predicted[i]);
+    bool same = true;
+    for (std::size_t c = 0; c < next.gamma.size() && same; ++c) {
+      if (std::abs(next.gamma[c] - predicted[i]) <= reach) {
+        same = (next.frequency[c].mu_bar > 0.0) == unstable;
+      }
+    }
+    if (same) {
+      match.ambiguous[i] = 0;
+      --match.ambiguous_count;
+    }
+  }
+}
+
 Gammas gammas_of(const std::vector<ModeSet>& sets) {
   Gammas out;
   out.reserve(sets.size());
@@ -78,7 +101,7 @@ Gammas gammas_of(const std::vector<ModeSet>& sets) {
 }  // namespace
 
 LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
-                       const StepCallback& on_step, SolveCounters& counters) {
+                       const StepCallback& on_step, SolveCounters& counters, bool stability_only) {
   const double aero_start = aero.seconds();
   const SolveCounters start_counters = counters;
   const std::vector<double> grid =
@@ -122,6 +145,9 @@ LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLo
         }
         matches[q] =
             match_branches(predicted, current[q].vectors, (*target.solved)[q], options.tracking);
+        if (stability_only) {
+          forgive_same_class(matches[q], predicted, current[q], (*target.solved)[q]);
+        }
         ambiguous += matches[q].ambiguous_count;
       }
       const double step = step_measure(current.front().k, target.k, options.spacing);

@@ -28,7 +28,16 @@ struct LocusTrace {
 
 /// Traces the locus (root_locus.hpp), calling on_step (if set) for every accepted step.
 /// Options and row must be valid. Cost counters accumulate into `counters`.
+///
+/// stability_only (the flutter search): a step is halved only for ambiguities that can change
+/// which eigenvalues have mu_bar > 0 along a branch, i.e. where the branch's previous mu_bar or
+/// one of the new eigenvalues it could be confused with (within twice the matched distance of
+/// its prediction) lies on the other side of mu_bar = 0 from the matched one. Two stable (or
+/// two unstable) branches may then exchange identities within a step: the brackets (sign
+/// changes along branches) are the same, the branch numbering of the locus is not continuous
+/// there. compute_root_locus keeps every branch continuous (false).
 LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
-                       const StepCallback& on_step, SolveCounters& counters);
+                       const StepCallback& on_step, SolveCounters& counters,
+                       bool stability_only = false);
 
 }  // namespace bladerow::detail
