@@ -131,6 +131,33 @@ BENCHMARK(BM_FlutterSearchAlternating)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
+// A randomly mistuned large row (sigma = 0.005 on omega_alpha, seed 7, coupled): no period, N d
+// above 512, so Automatic takes the least-stable subset path (10 least stable modes per k by
+// shift-invert Arnoldi); only the onset crossings near the lowest speed refined. Label: the
+// status, the path and whether every k was certified.
+void BM_FlutterSearchLargeRandom(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const BladeRow row =
+      apply_deviations(make_tuned_row(n, r12::blade(), DofModel::Coupled), BladeField::OmegaAlpha,
+                       random_normal_deviations(n, 0.005, 7));
+  FlutterSummary s;
+  for (auto _ : state) {
+    s = find_flutter(row, r12::geometry(), search_options(EigenBackend::Automatic, false));
+    benchmark::DoNotOptimize(s.crossings.data());
+  }
+  state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
+  state.counters["eigen_solves"] = s.eigen_solves;
+  state.counters["locus_points"] = s.locus_points;
+  state.counters["uncertified"] = s.uncertified_solves;
+  state.SetLabel(ToString(s.status) + " " + s.path + (s.certified ? " certified" : " uncertified"));
+}
+BENCHMARK(BM_FlutterSearchLargeRandom)
+    ->ArgName("N")
+    ->Arg(1024)
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+
 EigenStrategy secular_strategy() {
   return {"fast-secular", [](const BladeRow& row, const AeroTable& table) {
             SecularEigenSummary summary;
