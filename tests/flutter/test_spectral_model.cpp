@@ -237,8 +237,9 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // The least-stable subset path (shift-invert Arnoldi, the 10 least stable modes at every k)
-// against the dense search of every branch: the same V_F when it certifies every k, and
-// never a silently different answer (an uncertified search says so).
+// against the dense search of every branch: the same V_F, and never a silently different
+// answer (an uncertified search says so). In the coupled row the critical branch ranks 34th
+// of 64 at k_max, outside the 10 tracked at the start of the search: it must still be found.
 TEST(LeastStableSearch, EqualsTheDenseSearchOrSaysUncertified) {
   for (DofModel dof : {DofModel::TorsionOnly, DofModel::Coupled}) {
     const BladeRow row = make_row(32, Pattern::Random, dof, 0.002);
@@ -250,7 +251,22 @@ TEST(LeastStableSearch, EqualsTheDenseSearchOrSaysUncertified) {
     o.mu_tolerance = 1e-13;
     o.refine_all = false;
     o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+    o.keep_locus = true;
     const FlutterSummary dense = find_flutter(row, aero, o);
+    o.keep_locus = false;
+    ASSERT_TRUE(dense.critical() && dense.locus);
+    // Where the critical branch ranks at k_max (the start of the search) among all N d modes:
+    // beyond the 10 tracked there, it must be picked up later by the subset path.
+    const std::vector<BranchPoint>& start = dense.locus->points.back();
+    const double mu_start =
+        start[static_cast<std::size_t>(dense.critical()->branch)].frequency.mu_bar;
+    int rank = 0;
+    for (const BranchPoint& p : start) rank += p.frequency.mu_bar > mu_start ? 1 : 0;
+    std::printf("[ LeastStable ] %s: the critical branch ranks %d of %zu at k_max\n",
+                dof_name(dof).c_str(), rank + 1, start.size());
+    if (dof == DofModel::Coupled) {
+      EXPECT_GE(rank, 10);  // the constructed case: not among the tracked modes at first
+    }
     o.locus.eigen = make_eigen_strategy(EigenBackend::LeastStable);
     const FlutterSummary subset = find_flutter(row, aero, o);
     EXPECT_FALSE(subset.all_branches);
