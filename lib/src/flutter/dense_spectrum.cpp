@@ -9,6 +9,7 @@
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/dof_model.hpp"
+#include "fast/wave_output.hpp"
 #include "flutter/spectral_model_impl.hpp"
 #include "linalg/dense_eigen.hpp"
 #include "solvers/mode_builder.hpp"
@@ -34,14 +35,13 @@ int dominant_of(const Eigen::Ref<const Eigen::VectorXcd>& y, int blades, int d) 
   return best;
 }
 
-/// X = E Y (eq. 3): Y = E^{-1} X for N x 2 blade amplitudes, one DFT per DOF column.
-Eigen::MatrixXcd waves_of(const Eigen::MatrixXcd& blades) {
-  const int n = static_cast<int>(blades.rows());
-  Eigen::MatrixXcd w(n, n);
-  for (int r = 0; r < n; ++r) {
-    for (int s = 0; s < n; ++s) w(r, s) = std::conj(dft_phase(s, r, n)) / static_cast<double>(n);
-  }
-  return w * blades;
+/// The normalised mode of N x 2 blade amplitudes x (column-major): waves Y = E^{-1} X by FFT
+/// (fast/wave_output.hpp).
+Eigenmode mode_from_blades(cd gamma, const Eigen::VectorXcd& x, int blades) {
+  const Eigen::MatrixXcd b = Eigen::Map<const Eigen::MatrixXcd>(x.data(), blades, 2);
+  Eigen::VectorXcd stacked(2 * static_cast<Eigen::Index>(blades));  // (h_0, alpha_0, h_1, ...)
+  for (int s = 0; s < blades; ++s) stacked.segment(2 * s, 2) = b.row(s).transpose();
+  return make_eigenmode(gamma, b, waves_of(stacked, blades, DofModel::Coupled));
 }
 
 class DensePhysicalModel final : public SpectralModel {
@@ -141,8 +141,7 @@ class StrategyModel final : public SpectralModel {
 
   Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
     check_group(group, 1, strategy_.name.c_str());
-    const Eigen::MatrixXcd blades = Eigen::Map<const Eigen::MatrixXcd>(x.data(), row_.size(), 2);
-    return make_eigenmode(gamma, blades, waves_of(blades));
+    return mode_from_blades(gamma, x, row_.size());
   }
 
  private:
@@ -197,8 +196,7 @@ class LeastStableModel final : public SpectralModel {
 
   Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
     check_group(group, 1, "least-stable");
-    const Eigen::MatrixXcd blades = Eigen::Map<const Eigen::MatrixXcd>(x.data(), row_.size(), 2);
-    return make_eigenmode(gamma, blades, waves_of(blades));
+    return mode_from_blades(gamma, x, row_.size());
   }
 
  private:
