@@ -1,0 +1,59 @@
+#pragma once
+// The aerodynamic source of a façade problem (problem.hpp): where the per-r tables A_r, AD_r
+// (solvers/aero_table.hpp, Kaza & Kielb eq. 9) of each reduced frequency k = omega b / V come
+// from, with the caches that make repeated calls cheap.
+//
+//  * whitehead(geometry): Whitehead's incompressible cascade theory (aero/whitehead.hpp) for
+//    the row's N phase angles beta_r = 2 pi r / N, about blade 0's elastic axis (the solvers
+//    move the tables exactly to each blade's axis). Single-k analyses use direct tables
+//    (cascade_coefficients_all), kept per k; flutter searches read a Chebyshev interpolant in
+//    ln k over the search range (aero/aero_interpolant.hpp, relative error <= 1e-10), built
+//    once per (N, axis, range) and kept with its tables: exactly what
+//    find_flutter(row, geometry, ...) does, but shared by later searches of the same range.
+//  * tables(fn): a user's source (CFD, measurements, a synthetic table): fn(k) must return N
+//    entries (the layers reject another size); used as it is for every analysis, kept per k.
+//
+// Copies share the caches (cheap to copy). A cache is keyed by (N, axis[, range]) and
+// rebuilt when the problem's row changes them. Not thread-safe: one source per thread.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bladerow/aero/cascade_geometry.hpp"
+#include "bladerow/aero/whitehead.hpp"
+#include "bladerow/flutter/aero_cache.hpp"
+
+namespace bladerow {
+
+namespace detail {
+struct AeroSourceState;
+}
+
+class AeroSource {
+ public:
+  /// No source: every analysis returns Status::InvalidInput ("problem.aero").
+  AeroSource();
+  static AeroSource whitehead(const CascadeGeometry& geometry, const AeroOptions& options = {});
+  static AeroSource tables(AeroTableFn fn, std::string name = "user tables");
+
+  /// "whitehead", the user's name, or "none".
+  std::string name() const;
+  /// The geometry of a Whitehead source (nullopt for user tables / none).
+  std::optional<CascadeGeometry> geometry() const;
+  bool empty() const { return state_ == nullptr; }
+
+  /// The table at k for a row of `blades` blades with blade 0's axis `axis` (Whitehead: about
+  /// that axis), computed on first use. Throws std::invalid_argument for an empty source or a
+  /// bad k / geometry (the façade catches it).
+  const AeroTable& table(int blades, double axis, double k);
+  /// The cache a flutter search over [k_min, k_max] reads (Whitehead: interpolated).
+  AeroCache& flutter_tables(int blades, double axis, double k_min, double k_max);
+  /// Tables computed so far by this source and its copies (direct + interpolated caches).
+  int evaluations() const;
+
+ private:
+  AeroCache& direct_cache(int blades, double axis);
+  std::shared_ptr<detail::AeroSourceState> state_;
+};
+
+}  // namespace bladerow

@@ -1,0 +1,104 @@
+#include "bladerow/aero_source.hpp"
+
+#include <stdexcept>
+
+#include "bladerow/aero/aero_interpolant.hpp"
+
+namespace bladerow {
+namespace detail {
+
+struct AeroSourceState {
+  std::string name;
+  std::optional<CascadeGeometry> geometry;  // Whitehead
+  AeroOptions options;
+  AeroTableFn user;  // user tables
+
+  struct Key {
+    int blades = 0;
+    double axis = 0.0, k_min = 0.0, k_max = 0.0;
+    bool operator==(const Key& o) const {
+      return blades == o.blades && axis == o.axis && k_min == o.k_min && k_max == o.k_max;
+    }
+  };
+  std::optional<Key> direct_key, flutter_key;
+  std::optional<AeroCache> direct, flutter;
+};
+
+}  // namespace detail
+
+AeroSource::AeroSource() = default;
+
+AeroSource AeroSource::whitehead(const CascadeGeometry& geometry, const AeroOptions& options) {
+  AeroSource s;
+  s.state_ = std::make_shared<detail::AeroSourceState>();
+  s.state_->name = "whitehead";
+  s.state_->geometry = geometry;
+  s.state_->options = options;
+  return s;
+}
+
+AeroSource AeroSource::tables(AeroTableFn fn, std::string name) {
+  if (!fn) throw std::invalid_argument("AeroSource::tables: the table function is empty");
+  AeroSource s;
+  s.state_ = std::make_shared<detail::AeroSourceState>();
+  s.state_->name = std::move(name);
+  s.state_->user = std::move(fn);
+  return s;
+}
+
+std::string AeroSource::name() const {
+  return state_ ? state_->name : "none";
+}
+
+std::optional<CascadeGeometry> AeroSource::geometry() const {
+  return state_ ? state_->geometry : std::nullopt;
+}
+
+namespace {
+detail::AeroSourceState& require(const std::shared_ptr<detail::AeroSourceState>& s) {
+  if (!s) throw std::invalid_argument("problem.aero: no aerodynamic source (AeroSource is empty)");
+  return *s;
+}
+}  // namespace
+
+AeroCache& AeroSource::direct_cache(int blades, double axis) {
+  detail::AeroSourceState& s = require(state_);
+  const detail::AeroSourceState::Key key{blades, axis, 0.0, 0.0};
+  if (!s.direct || !(s.direct_key == key)) {
+    s.direct.reset();
+    if (s.geometry) {
+      s.geometry->validate();
+      s.direct.emplace(*s.geometry, blades, axis, s.options);
+    } else {
+      s.direct.emplace(s.user);
+    }
+    s.direct_key = key;
+  }
+  return *s.direct;
+}
+
+const AeroTable& AeroSource::table(int blades, double axis, double k) {
+  return direct_cache(blades, axis).table(k);
+}
+
+AeroCache& AeroSource::flutter_tables(int blades, double axis, double k_min, double k_max) {
+  detail::AeroSourceState& s = require(state_);
+  if (!s.geometry) return direct_cache(blades, axis);  // user tables: one cache for all
+  const detail::AeroSourceState::Key key{blades, axis, k_min, k_max};
+  if (!s.flutter || !(s.flutter_key == key)) {
+    s.flutter.reset();
+    s.geometry->validate();
+    s.flutter.emplace(
+        interpolated_whitehead_aero(*s.geometry, blades, axis, k_min, k_max, s.options));
+    s.flutter_key = key;
+  }
+  return *s.flutter;
+}
+
+int AeroSource::evaluations() const {
+  if (!state_) return 0;
+  return (state_->direct ? state_->direct->evaluations() : 0) +
+         (state_->flutter ? state_->flutter->evaluations() : 0);
+}
+
+}  // namespace bladerow
