@@ -6,4 +6,5 @@ bladerow_add_test(test_aero
   test_convergence.cpp
   test_bad_input.cpp
   test_fast_path.cpp
-  test_aero_interpolant.cpp)
+  test_aero_interpolant.cpp
+  test_admissible_domain.cpp)

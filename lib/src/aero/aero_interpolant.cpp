@@ -13,6 +13,7 @@
 #include "aero/cascade_phase.hpp"
 #include "aero/resolution.hpp"
 #include "aero/upstream_rule.hpp"
+#include "bladerow/aero/admissible_domain.hpp"
 
 namespace bladerow {
 
@@ -156,7 +157,8 @@ AeroInterpolant::AeroInterpolant(const CascadeGeometry& geometry, int blades, do
     invalid("k_max must be finite and > k_min (got k_min = " + to_string(k_min) +
             ", k_max = " + to_string(k_max) + ")");
   }
-  detail::check_cascade_input(geometry, k_max, 0.0, elastic_axis, aero);
+  require_domain(check_blades_domain(blades));
+  detail::check_cascade_input(geometry, k_min, 0.0, elastic_axis, aero, k_max);
 
   const RowSampler sample(geometry, blades, elastic_axis, k_min, k_max, aero);
   std::map<double, Eigen::RowVectorXd> memo;  // node values shared by neighbouring panels

@@ -19,6 +19,8 @@ const cdouble kI(0.0, 1.0);
 // source) is below kFarBound, as RowKernel::far_upstream_block does per source.
 constexpr double kFarBound = 1e-18;
 constexpr int kFarMaxTerms = 100000;
+// Near nodes per kernel block (CascadePhase constructor): 4096 x 256 modes = 16 MB.
+constexpr int kNearBlock = 4096;
 
 }  // namespace
 
@@ -79,9 +81,16 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
   F_ = w * z_.colwise().sum().transpose();
   Xm_ = w * (z_.transpose() * grid.x.cast<cdouble>());
 
+  // V = K_reg z on the near nodes, in blocks of rows: the kernel block of all nodes x M modes
+  // at once would be 16 n M bytes (hundreds of MB for the longest admissible near regions,
+  // admissible_domain.hpp), the blocks keep it to 16 kNearBlock M.
+  V_.resize(rule.size(), 3);
   Eigen::MatrixXcd Kn;
-  kernel.regular_block(rule.x.data(), rule.size(), grid.x.data(), M, Kn);
-  V_.noalias() = Kn * z_;
+  for (int i0 = 0; i0 < rule.size(); i0 += kNearBlock) {
+    const int rows = std::min(kNearBlock, rule.size() - i0);
+    kernel.regular_block(rule.x.data() + i0, rows, grid.x.data(), M, Kn);
+    V_.middleRows(i0, rows).noalias() = Kn * z_;
+  }
 
   // Far moments: e^{lambda_m D} = e^{lambda_0 D} (e^{2 pi i D/d})^m, D = X - x_q < 0,
   // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp).

@@ -1,5 +1,7 @@
 #include "aero/resolution.hpp"
 
+#include "bladerow/aero/admissible_domain.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -33,7 +35,7 @@ int resolve_terms(const AeroOptions& options, double gap_semichords, double stag
 }
 
 void check_cascade_input(const CascadeGeometry& geometry, double k, double beta,
-                         double elastic_axis, const AeroOptions& options) {
+                         double elastic_axis, const AeroOptions& options, double k_max) {
   geometry.validate();
   options.validate();
   require_finite(k, "k (reduced frequency)");
@@ -44,6 +46,7 @@ void check_cascade_input(const CascadeGeometry& geometry, double k, double beta,
   }
   require_finite(beta, "beta (interblade phase angle)");
   require_finite(elastic_axis, "elastic_axis (a)");
+  require_domain(check_aero_domain(geometry, k, elastic_axis, options, k_max));
 }
 
 }  // namespace bladerow::detail

@@ -16,9 +16,10 @@ int default_terms(double gap_semichords, double stagger, double k);
 /// options.terms if set, else default_terms.
 int resolve_terms(const AeroOptions& options, double gap_semichords, double stagger, double k);
 
-/// Validates geometry, options, k (> 0, finite), beta and the elastic axis (finite); throws
-/// std::invalid_argument naming the parameter.
+/// Validates geometry, options, k, beta (finite) and the elastic axis against the admissible
+/// domain (bladerow/aero/admissible_domain.hpp; k_max > 0: the range [k, k_max] of one
+/// discretisation, as AeroInterpolant); throws std::invalid_argument naming the parameter.
 void check_cascade_input(const CascadeGeometry& geometry, double k, double beta,
-                         double elastic_axis, const AeroOptions& options);
+                         double elastic_axis, const AeroOptions& options, double k_max = 0.0);
 
 }  // namespace bladerow::detail

@@ -36,6 +36,12 @@ UpstreamRule make_rule(double L, double panel) {
 
 }  // namespace
 
+double upstream_rule_nodes(double gap_semichords, double stagger, double k_min, double k_max) {
+  const double c = std::cos(stagger);
+  return 16.0 *
+         std::ceil(near_length(gap_semichords, c, k_min) / panel_length(gap_semichords, c, k_max));
+}
+
 UpstreamRule upstream_rule(double gap_semichords, double stagger, double k) {
   const double c = std::cos(stagger);
   return make_rule(near_length(gap_semichords, c, k), panel_length(gap_semichords, c, k));

@@ -26,4 +26,9 @@ UpstreamRule upstream_rule(double gap_semichords, double stagger, double k);
 /// the shortest panels (those of k_max); at least as accurate as upstream_rule(k) there.
 UpstreamRule upstream_rule(double gap_semichords, double stagger, double k_min, double k_max);
 
+/// The number of nodes upstream_rule(gap, stagger, k_min, k_max) would have, computed without
+/// building it (as a double: no integer overflow for inputs outside the admissible domain,
+/// admissible_domain.hpp). k_min = k_max for the one-k rule.
+double upstream_rule_nodes(double gap_semichords, double stagger, double k_min, double k_max);
+
 }  // namespace bladerow::detail

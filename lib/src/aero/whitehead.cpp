@@ -10,6 +10,7 @@
 #include "aero/cascade_pressure.hpp"
 #include "aero/resolution.hpp"
 #include "aero/upstream_rule.hpp"
+#include "bladerow/aero/admissible_domain.hpp"
 
 namespace bladerow {
 
@@ -57,6 +58,7 @@ std::vector<AeroCoefficients> cascade_coefficients_all(const CascadeGeometry& ge
     os << "blades (N) must be >= 1 (got " << blades << ")";
     throw std::invalid_argument(os.str());
   }
+  require_domain(check_blades_domain(blades));
   detail::check_cascade_input(geometry, k, 0.0, elastic_axis, options);
   const double s = 2.0 * geometry.gap_chord;
   const int M = detail::resolve_terms(options, s, geometry.stagger, k);
@@ -76,6 +78,7 @@ std::vector<AeroCoefficients> cascade_coefficients_all(const CascadeGeometry& ge
 double steady_lift_slope(const CascadeGeometry& geometry, const AeroOptions& options) {
   geometry.validate();
   options.validate();
+  require_domain(check_geometry_domain(geometry));
   const double s = 2.0 * geometry.gap_chord;
   const int M = detail::resolve_terms(options, s, geometry.stagger, 0.0);
   const detail::CollocationGrid& grid = detail::collocation_grid(M);
