@@ -1,53 +1,39 @@
-// Smoke test of the installed bladerow package through the public API: one coefficient set,
-// then the dense eigen-analysis of a small mistuned row (which links the private LAPACK).
-// Exit status 0 iff l_hh is finite and the row has its 2N eigenvalues, all finite.
-#include <bladerow/aero/whitehead.hpp>
-#include <bladerow/solvers/eigen_solve.hpp>
-#include <bladerow/structure/blade_row.hpp>
-#include <bladerow/version.hpp>
+// The installed package through its one header (README.md, "Using the library"): a Rotor-12-like
+// row (s/c 0.534, stagger 55.6 deg, mu 258.5, omega_h/omega0 0.357, zeta 0.002) with random
+// omega_alpha mistuning (sigma 1 %): the flutter speed of 56 blades, the 4 least stable modes
+// of 4096 blades at k = 1.2, a wake response. Exit status 1 if a result is not usable.
+#include <bladerow/bladerow.hpp>
 
-#include <cmath>
-#include <complex>
 #include <cstdio>
 
+using namespace bladerow;
+
+Problem rotor(int blades) {
+  BladeProperties blade;
+  blade.mu = 258.5;
+  blade.r_alpha = 0.5774;
+  blade.omega_h = 0.357;
+  blade.zeta_h = blade.zeta_alpha = 0.002;
+  const BladeRow tuned = make_tuned_row(blades, blade, DofModel::Coupled);
+  return {
+      apply_deviations(tuned, BladeField::OmegaAlpha, random_normal_deviations(blades, 0.01, 7)),
+      AeroSource::whitehead({0.534, 55.6 * 3.14159265358979 / 180.0})};
+}
+
+bool usable(const char* what, const Summary& result) {
+  std::printf("%s: %s\n", what, result.BriefReport().c_str());
+  return result.IsSolutionUsable();
+}
+
 int main() {
-  bladerow::CascadeGeometry geometry;
-  geometry.gap_chord = 1.0;
-  geometry.stagger = 0.0;
-  const double k = 0.5, beta = 0.0, elastic_axis = 0.0;
-
-  const bladerow::AeroCoefficients c =
-      bladerow::cascade_coefficients(geometry, k, beta, elastic_axis);
-  const std::complex<double> l_hh = c.l_hh();
-  std::printf("bladerow %s: s/c=1, stagger=0, k=0.5, beta=0, a=0: l_hh = %.17g %+.17gi\n",
-              bladerow::version().c_str(), l_hh.real(), l_hh.imag());
-  if (!std::isfinite(l_hh.real()) || !std::isfinite(l_hh.imag())) {
-    std::fprintf(stderr, "bladerow_consumer: l_hh is not finite\n");
-    return 1;
-  }
-
-  const int blades = 4;
-  bladerow::BladeProperties blade;
-  blade.mu = 100.0;
-  blade.omega_h = 0.5;
-  bladerow::BladeRow row = bladerow::make_tuned_row(blades, blade, bladerow::DofModel::Coupled);
-  row.blades[1].omega_alpha = 1.02;  // one mistuned blade
-  bladerow::AeroTable table;
-  table.elastic_axis = elastic_axis;
-  table.per_r = bladerow::cascade_coefficients_all(geometry, k, blades, elastic_axis);
-  const bladerow::EigenResult modes = bladerow::eigen_physical(row, table);
-  std::printf("eigen_physical, N = %d coupled: %zu eigenvalues, least stable gamma = %.6g %+.6gi\n",
-              blades, modes.modes.size(), modes.modes.front().gamma.real(),
-              modes.modes.front().gamma.imag());
-  if (modes.modes.size() != static_cast<std::size_t>(2 * blades)) {
-    std::fprintf(stderr, "bladerow_consumer: expected %d eigenvalues\n", 2 * blades);
-    return 1;
-  }
-  for (const bladerow::Eigenmode& m : modes.modes) {
-    if (!std::isfinite(m.gamma.real()) || !std::isfinite(m.gamma.imag())) {
-      std::fprintf(stderr, "bladerow_consumer: a non-finite eigenvalue\n");
-      return 1;
-    }
-  }
-  return 0;
+  Problem row56 = rotor(56), row4096 = rotor(4096);
+  row56.k_range = {0.3, 1.6, 20};
+  AnalysisOptions four;
+  four.count = 4;
+  const FlutterResult flutter = solve_flutter(row56);
+  const int failed = !usable("flutter, N = 56", flutter) +
+                     !usable("least stable, N = 4096", solve_least_stable(row4096, 1.2, four)) +
+                     !usable("response, N = 56", solve_forced_response(row56, 1.2, {11, 1.0}, 1.0));
+  if (flutter.flutter_speed()) std::printf("V_F/(b omega0) = %.10f\n", *flutter.flutter_speed());
+  return failed == 0 ? 0 : 1;
 }
