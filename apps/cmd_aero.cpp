@@ -2,6 +2,11 @@
 // CSV, one row per interblade phase angle beta_r = 2 pi r / N, r = 0 .. N-1 (--blades N), or
 // one row, r = 0, for a given angle (--beta DEG). Numbers use %.17g, so they read back to the
 // exact doubles the library returned.
+//
+// Every input is checked against the library's admissible domain
+// (bladerow/aero/admissible_domain.hpp) before anything is computed, and the message names the
+// option (--k, --gap-chord, ...) with the admissible range; a table with a non-finite number is
+// never printed (exit status 1, one line on stderr).
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -10,6 +15,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "bladerow/aero/admissible_domain.hpp"
 #include "bladerow/aero/whitehead.hpp"
 #include "command.hpp"
 
@@ -41,6 +47,22 @@ std::string csv_row(long r, double beta_deg, const AeroCoefficients& c) {
   return line + "\n";
 }
 
+bool finite(const AeroCoefficients& c) {
+  for (const std::complex<double> z : {c.l_hh(), c.l_ha(), c.l_ah(), c.l_aa(), c.l_wh(), c.l_wa()})
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
+  return true;
+}
+
+// The command-line option of a field of the library's domain check.
+const char* option_of(const std::string& field) {
+  if (field == "gap_chord") return "--gap-chord";
+  if (field == "stagger") return "--stagger";
+  if (field == "elastic_axis") return "--axis";
+  if (field == "terms") return "--terms";
+  if (field == "blades") return "--blades";
+  return "--k";
+}
+
 ArgParser make_parser() {
   ArgParser p("bladerow aero",
               "Unsteady aerodynamic coefficients of an infinite flat-plate cascade in\n"
@@ -49,13 +71,17 @@ ArgParser make_parser() {
               "lib/include/bladerow/aero/{cascade_geometry,coefficients}.hpp.\n"
               "Prints CSV: " +
                   std::string(kHeader));
-  p.option("--gap-chord", "S", "gap over chord s/c, > 0")
-      .option("--stagger", "DEG", "stagger angle [deg] from the axial direction, |DEG| < 90")
-      .option("--k", "K", "reduced frequency omega b / V (b = semichord), > 0")
+  p.option("--gap-chord", "S",
+           "gap over chord s/c, in [0.02, 1e5], with (s/c) cos(stagger) >= 0.02")
+      .option("--stagger", "DEG", "stagger angle [deg] from the axial direction, |DEG| <= 88")
+      .option("--k", "K",
+              "reduced frequency omega b / V (b = semichord), in [1e-6, 40] (wide gaps: a "
+              "higher lower bound, printed when violated)")
       .option("--blades", "N", "N rows, beta_r = 360 r / N deg for r = 0 .. N-1", false)
       .option("--beta", "DEG", "a single interblade phase angle [deg] (printed as r = 0)", false)
-      .option("--axis", "A", "elastic axis a, semichords aft of mid-chord")
-      .option("--terms", "M", "pressure modes per blade; 0 = default resolution", false);
+      .option("--axis", "A", "elastic axis a, semichords aft of mid-chord, |A| <= 100")
+      .option("--terms", "M", "pressure modes per blade: 0 = default resolution, or [4, 512]",
+              false);
   return p;
 }
 
@@ -71,34 +97,45 @@ int run_aero(const std::vector<std::string>& args, std::ostream& out) {
 
   CascadeGeometry geometry;
   geometry.gap_chord = p.real("--gap-chord");
-  p.require(geometry.gap_chord > 0.0, "--gap-chord", "must be > 0");
   const double stagger_deg = p.real("--stagger");
-  p.require(std::abs(stagger_deg) < 90.0, "--stagger", "must satisfy |stagger| < 90 deg");
   geometry.stagger = stagger_deg * kDegree;
   const double k = p.real("--k");
-  p.require(k > 0.0, "--k", "must be > 0");
   const double axis = p.real("--axis");
   AeroOptions options;
-  if (p.has("--terms")) options.terms = static_cast<int>(p.integer("--terms", 0, 1 << 20));
+  if (p.has("--terms")) {
+    options.terms = static_cast<int>(p.integer("--terms", 0, AeroDomain::terms_max));
+  }
 
   if (p.has("--blades") == p.has("--beta"))
     throw UsageError(
         "bladerow aero: give exactly one of --blades N and --beta DEG "
         "(see 'bladerow aero --help')");
+  const long blades = p.has("--blades") ? p.integer("--blades", 1, kMaxBlades) : 1;
+  const double beta_deg = p.has("--beta") ? p.real("--beta") : 0.0;
+  // The library's admissible domain, up front, naming the option.
+  if (const DomainCheck check = check_aero_domain(geometry, k, axis, options); !check) {
+    const std::string name = option_of(check.field);
+    p.require(false, name, check.message);
+  }
 
   std::ostringstream csv;  // written out only once every row is computed
   csv << kHeader << "\n";
+  std::vector<AeroCoefficients> rows;
   if (p.has("--beta")) {
-    const double beta_deg = p.real("--beta");
-    csv << csv_row(0, beta_deg,
-                   cascade_coefficients(geometry, k, beta_deg * kDegree, axis, options));
+    rows.push_back(cascade_coefficients(geometry, k, beta_deg * kDegree, axis, options));
   } else {
-    const long blades = p.integer("--blades", 1, kMaxBlades);
-    const std::vector<AeroCoefficients> all =
-        cascade_coefficients_all(geometry, k, static_cast<int>(blades), axis, options);
-    for (long r = 0; r < blades; ++r)
-      csv << csv_row(r, 360.0 * static_cast<double>(r) / static_cast<double>(blades),
-                     all[static_cast<std::size_t>(r)]);
+    rows = cascade_coefficients_all(geometry, k, static_cast<int>(blades), axis, options);
+  }
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const double beta_r =
+        p.has("--beta") ? beta_deg : 360.0 * static_cast<double>(r) / static_cast<double>(blades);
+    if (!finite(rows[r])) {
+      std::ostringstream os;
+      os << "the coefficients at beta = " << beta_r
+         << " deg are not finite (inputs inside the admissible domain; please report)";
+      throw std::runtime_error(os.str());
+    }
+    csv << csv_row(static_cast<long>(r), beta_r, rows[r]);
   }
   out << csv.str();
   return kExitOk;

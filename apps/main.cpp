@@ -1,6 +1,12 @@
 // bladerow: command-line front end of the library.
 //   bladerow --version | --help | <command> [options]      (bladerow <command> --help)
 // Exit status: 0 success, 1 failed computation, 2 bad command line (see command.hpp).
+// A command's output that cannot be written (stdout on a full disk, /dev/full, a closed pipe
+// reader's EIO) is a failure: stdout is flushed and checked before the status is returned, and
+// the loss is reported in one line on stderr with exit status 1.
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
@@ -44,9 +50,24 @@ int dispatch(const std::vector<std::string>& args) {
 
 }  // namespace
 
+// kExitFailure, with one line on stderr, if what the command wrote to stdout did not all get
+// out (the C++ stream and the C stdio buffer, which the plot command flushes before forking).
+int check_stdout(int status) {
+  errno = 0;
+  std::cout.flush();
+  const bool stream_ok = static_cast<bool>(std::cout);
+  const bool stdio_ok = std::fflush(stdout) == 0 && !std::ferror(stdout);
+  if (stream_ok && stdio_ok) return status;
+  const int err = errno;
+  std::cerr << "bladerow: error writing to standard output"
+            << (err != 0 ? std::string(": ") + std::strerror(err) : std::string())
+            << " (the output is incomplete)\n";
+  return status == bladerow::cli::kExitOk ? bladerow::cli::kExitFailure : status;
+}
+
 int main(int argc, char** argv) {
   try {
-    return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    return check_stdout(dispatch(std::vector<std::string>(argv + 1, argv + argc)));
   } catch (const bladerow::cli::UsageError& e) {
     std::cerr << e.what() << "\n";
     return bladerow::cli::kExitUsage;

@@ -74,11 +74,12 @@ DomainCheck check_geometry_domain(const CascadeGeometry& geometry) {
   const double sc = geometry.gap_chord;
   if (!(std::isfinite(sc) && D::gap_chord_min <= sc && sc <= D::gap_chord_max)) {
     return fail("gap_chord", "gap_chord (s/c)", sc, range_text(D::gap_chord_min, D::gap_chord_max),
-                sc < D::gap_chord_min ? "blades closer than 2 % of the chord: the pressure "
-                                        "modes do not resolve the neighbours"
-                                      : (sc > D::gap_chord_max ? "beyond s/c = 1e5 the row is "
-                                                                 "an isolated airfoil"
-                                                               : ""));
+                sc > 0.0 && sc < D::gap_chord_min
+                    ? "blades closer than 2 % of the chord: the pressure "
+                      "modes do not resolve the neighbours"
+                    : (sc > D::gap_chord_max ? "beyond s/c = 1e5 the row is "
+                                               "an isolated airfoil"
+                                             : ""));
   }
   const double deg = geometry.stagger / kDegree;
   if (!(std::isfinite(deg) && std::abs(deg) <= D::stagger_max_deg)) {
@@ -119,15 +120,17 @@ DomainCheck check_aero_domain(const CascadeGeometry& geometry, double k, double 
                     std::to_string(D::terms_max) + "]",
                 "");
   }
-  const char* k_why =
-      "below 1e-6 the beta = 0 coefficients lose digits to 1/k^2 "
-      "cancellation; above 40 the isolated limit departs from "
-      "Theodorsen/Sears by more than 1e-8";
+  const auto k_why = [](double v) -> std::string {
+    if (v < D::k_min)
+      return "below 1e-6 the beta = 0 coefficients lose digits to 1/k^2 cancellation";
+    if (v > D::k_max) return "above 40 the isolated limit departs from Theodorsen/Sears by > 1e-8";
+    return "";
+  };
   if (!(std::isfinite(k) && D::k_min <= k && k <= D::k_max))
-    return fail("k", "k (reduced frequency)", k, range_text(D::k_min, D::k_max), k_why);
+    return fail("k", "k (reduced frequency)", k, range_text(D::k_min, D::k_max), k_why(k));
   const double k_hi = k_max > 0.0 || std::isnan(k_max) ? k_max : k;
   if (!(std::isfinite(k_hi) && k <= k_hi && k_hi <= D::k_max))
-    return fail("k", "k_max (reduced frequency)", k_hi, range_text(k, D::k_max), k_why);
+    return fail("k", "k_max (reduced frequency)", k_hi, range_text(k, D::k_max), k_why(k_hi));
   if (!(std::isfinite(elastic_axis) && std::abs(elastic_axis) <= D::elastic_axis_max)) {
     return fail("elastic_axis", "elastic_axis (a, semichords)", elastic_axis,
                 range_text(-D::elastic_axis_max, D::elastic_axis_max),
