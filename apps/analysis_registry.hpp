@@ -1,0 +1,19 @@
+#pragma once
+// The table of analyses (analysis.hpp), in the order they are read, run and written.
+#include <vector>
+
+#include "analysis.hpp"
+
+namespace bladerow::cli {
+
+/// [modes], [rootlocus], [flutter], [sweep], [response].
+const std::vector<const Analysis*>& analyses();
+
+// Each defined in its own file, analysis_<name>.cpp.
+const Analysis& modes_analysis();
+const Analysis& rootlocus_analysis();
+const Analysis& flutter_analysis();
+const Analysis& sweep_analysis();
+const Analysis& response_analysis();
+
+}  // namespace bladerow::cli
