@@ -10,6 +10,7 @@
 //  * gamma = (omega0/omega)^2, i/sqrt(gamma) = mu_bar + i nu_bar, mu_bar > 0 unstable
 //    (solvers/complex_frequency.hpp); flutter speed V_F/(b omega0) = nu_bar_F / k_F (eq. 13).
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bladerow/aero_source.hpp"
@@ -39,6 +40,9 @@ struct FrequencyBand {
 };
 
 struct Problem {
+  Problem() = default;
+  Problem(BladeRow row_, AeroSource aero_) : row(std::move(row_)), aero(std::move(aero_)) {}
+
   BladeRow row;
   AeroSource aero;
   FlutterRange k_range;  ///< of flutter searches

@@ -1,0 +1,111 @@
+// solve_flutter against the dense references of the flutter code: the E-matrix search of every
+// branch (eq. 10-12 literally, Eigen's eigen-solver, direct tables) and, on the full range of
+// a 56-blade row, the dense-physical search on direct tables (the façade reads the problem's
+// interpolated tables and picks its path itself).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "facade_rows.hpp"
+
+namespace bladerow {
+namespace {
+
+using namespace facade_test;
+
+FlutterSummary reference_search(const BladeRow& row, const FlutterRange& range,
+                                EigenBackend backend) {
+  AeroCache direct(r12::geometry(), row.size(), 0.0);  // direct tables, no interpolant
+  FlutterOptions o;
+  o.locus.k_min = range.k_min;
+  o.locus.k_max = range.k_max;
+  o.locus.k_points = range.points;
+  o.mu_tolerance = 1e-13;
+  o.refine_all = false;  // the critical crossing only
+  o.locus.eigen = make_eigen_strategy(backend);
+  return find_flutter(row, direct, o);
+}
+
+void expect_same_critical(const FlutterResult& got, const FlutterSummary& ref) {
+  ASSERT_TRUE(got.IsSolutionUsable()) << got.BriefReport();
+  ASSERT_EQ(ref.status, FlutterStatus::Flutter) << ref.FullReport();
+  ASSERT_EQ(got.search.status, FlutterStatus::Flutter) << got.search.FullReport();
+  ASSERT_TRUE(got.flutter_speed().has_value());
+  const FlutterCrossing& a = *got.search.critical();
+  const FlutterCrossing& b = *ref.critical();
+  EXPECT_NEAR(*got.flutter_speed() / b.speed, 1.0, 1e-8) << got.BriefReport();
+  EXPECT_NEAR(a.k / b.k, 1.0, 1e-8);
+  EXPECT_NEAR(a.nu_bar / b.nu_bar, 1.0, 1e-8);
+  std::printf(
+      "[ facade ] V_F %.12f (%s, %.2f s) vs %.12f (%s, %d eigen-solves, %.2f s): rel. diff %.2e\n",
+      a.speed, got.path.c_str(), got.seconds, b.speed, ref.path.c_str(), ref.eigen_solves,
+      ref.total_seconds, std::abs(a.speed / b.speed - 1.0));
+}
+
+TEST(FacadeFlutter, RandomRow12EqualsTheDenseEMatrixSearch) {
+  Problem p = rotor12_problem(random_row(12, DofModel::Coupled, 0.002, 0.01, 11));
+  p.k_range = {0.3, 1.6, 12};
+  AnalysisOptions o;
+  o.flutter.mu_tolerance = 1e-13;
+  o.flutter.refine_all = false;
+  const FlutterResult got = solve_flutter(p, o);
+  EXPECT_EQ(got.status, Status::Converged) << got.BriefReport();
+  EXPECT_EQ(got.method, Method::DensePhysical);
+  EXPECT_EQ(got.path, "dense-physical");
+  const FlutterSummary ref = reference_search(p.row, p.k_range, EigenBackend::DenseEMatrix);
+  EXPECT_EQ(ref.path, "dense-e-matrix");
+  expect_same_critical(got, ref);
+}
+
+// 56 blades, every one mistuned at random: on a range around the critical crossing the dense
+// E-matrix search is affordable in Release (~1 s, 69 eigen-solves; skipped under ASan, where
+// the N = 12 test above is the E-matrix check); on the full range the dense-physical search
+// on direct tables (below).
+TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the dense E-matrix reference at N = 56 is too slow under ASan";
+#endif
+  Problem p = rotor12_problem(random_row(56, DofModel::TorsionOnly, 0.002));
+  p.k_range = {0.4, 0.6, 3};
+  AnalysisOptions o;
+  o.flutter.mu_tolerance = 1e-13;
+  o.flutter.refine_all = false;
+  const FlutterResult got = solve_flutter(p, o);
+  EXPECT_EQ(got.status, Status::Converged) << got.BriefReport();
+  expect_same_critical(got, reference_search(p.row, p.k_range, EigenBackend::DenseEMatrix));
+}
+
+TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
+  Problem p = rotor12_problem(random_row(56, DofModel::Coupled, 0.002));
+  p.k_range = {0.3, 1.6, 20};
+  AnalysisOptions o;
+  o.flutter.mu_tolerance = 1e-13;
+  o.flutter.refine_all = false;
+  const FlutterResult got = solve_flutter(p, o);
+  EXPECT_EQ(got.path, "dense-physical");
+  FlutterSummary ref = reference_search(p.row, p.k_range, EigenBackend::DensePhysical);
+  expect_same_critical(got, ref);
+}
+
+TEST(FacadeFlutter, PathsOfTheAutomaticRule) {
+  AnalysisOptions o;
+  o.flutter.refine_all = false;
+  Problem tuned = rotor12_problem(make_tuned_row(8, r12::blade(), DofModel::TorsionOnly));
+  tuned.k_range = {0.5, 1.5, 6};
+  FlutterResult r = solve_flutter(tuned, o);
+  EXPECT_EQ(r.method, Method::Tuned) << r.BriefReport();
+  EXPECT_NE(r.reason.find("tuned"), std::string::npos);
+  Problem alt = rotor12_problem(alternating_row(8, DofModel::TorsionOnly, 0.0));
+  alt.k_range = tuned.k_range;
+  r = solve_flutter(alt, o);
+  EXPECT_EQ(r.method, Method::Periodic) << r.BriefReport();
+  EXPECT_EQ(r.path, "periodic");
+  o.method = Method::Schur;
+  r = solve_flutter(alt, o);
+  EXPECT_EQ(r.status, Status::InvalidInput);
+  EXPECT_NE(r.message.find("options.method"), std::string::npos) << r.message;
+  EXPECT_FALSE(r.IsSolutionUsable());
+}
+
+}  // namespace
+}  // namespace bladerow
