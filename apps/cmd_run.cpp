@@ -6,11 +6,26 @@
 // table is complete, so an interrupted or failed run never leaves a half-written result. With
 // --force an existing DIR is replaced (it is renamed aside first and removed after the new
 // one is in place).
+//
+// What is never lost or left behind (issue 13):
+//  * --force replaces only a bladerow result (a directory holding results.json), and never one
+//    that contains the case file or a file the case reads (its blade CSV tables): exit 2,
+//    nothing touched.
+//  * Missing parent folders of DIR are created only at the final rename (the temporary
+//    directory goes into the nearest existing ancestor, on the same file system) and removed
+//    again if that rename fails: a run that fails creates no folder.
+//  * The final rename does not replace what appeared meanwhile (renameat2 RENAME_NOREPLACE):
+//    of two runs to the same -o --force, one result is kept whole and the other run says so in
+//    one line, exit 1.
+#include <fcntl.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -59,16 +74,88 @@ std::string now_utc() {
   return buf;
 }
 
-std::string make_temp_dir(const fs::path& target) {
-  const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  std::string templ = (parent / ("." + target.filename().string() + ".partial-XXXXXX")).string();
-  if (mkdtemp(templ.data()) == nullptr)
-    throw std::runtime_error("cannot create a temporary directory in " + parent.string());
+// The nearest existing ancestor of DIR's parent (DIR's parent itself if it exists).
+fs::path existing_ancestor(const fs::path& target) {
+  fs::path d = target.parent_path();
+  std::error_code ec;
+  for (;;) {
+    if (d.empty()) return ".";
+    if (fs::is_directory(d, ec) || d == d.parent_path()) return d;
+    d = d.parent_path();
+  }
+}
+
+std::string make_temp_dir(const fs::path& where, const fs::path& target) {
+  std::string templ = (where / ("." + target.filename().string() + ".partial-XXXXXX")).string();
+  if (mkdtemp(templ.data()) == nullptr) {
+    throw std::runtime_error("cannot create a temporary directory in " + where.string() + ": " +
+                             std::strerror(errno));
+  }
   const mode_t mask = umask(0);  // mkdtemp makes 0700; the result gets the usual permissions
   umask(mask);
   chmod(templ.c_str(), 0777 & ~mask);
   return templ;
+}
+
+// rename(2) that never replaces an existing target (an empty directory included); false with
+// errno EEXIST/ENOTEMPTY when the target exists.
+bool rename_no_replace(const std::string& from, const std::string& to) {
+#ifdef RENAME_NOREPLACE
+  if (renameat2(AT_FDCWD, from.c_str(), AT_FDCWD, to.c_str(), RENAME_NOREPLACE) == 0) return true;
+  if (errno != ENOSYS && errno != EINVAL) return false;
+#endif
+  std::error_code ec;
+  if (fs::exists(fs::symlink_status(to, ec))) {
+    errno = EEXIST;
+    return false;
+  }
+  return ::rename(from.c_str(), to.c_str()) == 0;
+}
+
+// Whether `inner` is `outer` or lies below it (both made absolute and normalised, symbolic
+// links resolved where they exist).
+bool is_within(const fs::path& inner, const fs::path& outer) {
+  std::error_code ec;
+  fs::path a = fs::weakly_canonical(fs::absolute(inner), ec);
+  if (ec) a = fs::absolute(inner).lexically_normal();
+  fs::path b = fs::weakly_canonical(fs::absolute(outer), ec);
+  if (ec) b = fs::absolute(outer).lexically_normal();
+  auto ai = a.begin();
+  for (auto bi = b.begin(); bi != b.end(); ++bi, ++ai) {
+    if (bi->empty()) continue;  // a trailing separator
+    if (ai == a.end() || *ai != *bi) return false;
+  }
+  return true;
+}
+
+// --force on an existing DIR: only a bladerow result, never one holding what the case reads.
+void check_replaceable(const fs::path& target, const Case& c) {
+  std::error_code ec;
+  const fs::file_status st = fs::symlink_status(target, ec);
+  if (!fs::is_directory(fs::status(target, ec)))
+    throw UsageError("bladerow run: " + target.string() +
+                     " exists and is not a directory (not replaced)");
+  if (fs::is_symlink(st))
+    throw UsageError("bladerow run: " + target.string() +
+                     " is a symbolic link; --force replaces only a result directory (not "
+                     "replaced)");
+  if (!fs::is_regular_file(target / "results.json", ec))
+    throw UsageError("bladerow run: " + target.string() +
+                     " is not a bladerow result (no results.json); --force replaces only a "
+                     "result directory (not replaced)");
+  std::vector<std::string> inputs = {c.path};
+  for (const RunSpec& run : c.runs)
+    for (const Mistuning& m : run.mistuning)
+      if (!m.file.empty()) inputs.push_back(m.file);
+  for (const std::string& f : inputs) {
+    if (is_within(f, target))
+      throw UsageError("bladerow run: " + target.string() + " contains " + f +
+                       ", which this case reads; --force would delete it (not replaced; write "
+                       "the results elsewhere with -o)");
+  }
+  if (is_within(fs::current_path(ec), target))
+    throw UsageError("bladerow run: " + target.string() +
+                     " contains the current directory (not replaced)");
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -97,17 +184,40 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
 
   const fs::path target =
       p.has("--output") ? fs::path(p.value("--output")) : fs::path(default_output(case_path));
+  if (target.filename().empty() || target.filename() == "." || target.filename() == "..")
+    throw UsageError("bladerow run: -o " + target.string() +
+                     ": name the result directory itself (e.g. -o out/fig13)");
   const bool force = p.has("--force");
   std::error_code ec;
   const bool exists = fs::exists(fs::symlink_status(target, ec));
   if (exists && !force)
     throw UsageError("bladerow run: " + target.string() +
                      " already exists (use --force to replace it, or -o another directory)");
-  if (exists && !fs::is_directory(target))
-    throw UsageError("bladerow run: " + target.string() + " exists and is not a directory");
+  if (exists) check_replaceable(target, c);
+
+  const fs::path base = existing_ancestor(target);
+  for (fs::path d = target.parent_path(); !d.empty() && d != base; d = d.parent_path()) {
+    if (fs::exists(fs::symlink_status(d, ec)) || d == d.parent_path()) {
+      throw UsageError("bladerow run: -o " + target.string() + ": " + d.string() +
+                       " is not a directory");
+    }
+  }
+  if (!fs::is_directory(base, ec))
+    throw UsageError("bladerow run: -o " + target.string() + ": " + base.string() +
+                     " is not a directory");
+  if (access(base.c_str(), W_OK | X_OK) != 0)
+    throw UsageError("bladerow run: -o " + target.string() + ": cannot write in " + base.string() +
+                     " (" + std::strerror(errno) + ")");
 
   install_interrupt_handlers();
-  const std::string tmp = make_temp_dir(target);
+  const std::string tmp = make_temp_dir(base, target);
+  std::vector<fs::path> created;  // parent folders made at the rename (removed on failure)
+  const auto remove_created = [&] {
+    for (auto it = created.rbegin(); it != created.rend(); ++it) {
+      std::error_code e;
+      fs::remove(*it, e);  // only if still empty
+    }
+  };
   const auto t0 = std::chrono::steady_clock::now();
   try {
     Progress progress(p.has("--quiet"), estimate_units(c));
@@ -145,14 +255,44 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
     write_text(tmp + "/results.json", j.str());
     progress.finish();
 
-    // Into place.
+    // Into place: the missing parents now, the old result aside, the new one in (never over
+    // something that appeared meanwhile), the old one removed.
+    for (fs::path d = target.parent_path(); !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+      created.insert(created.begin(), d);
+      if (d == d.parent_path()) break;
+    }
+    for (const fs::path& d : created) {
+      if (!fs::create_directory(d, ec) && ec)
+        throw std::runtime_error("cannot create " + d.string() + ": " + ec.message());
+    }
     std::string old;
     if (exists) {
-      old = make_temp_dir(target);
+      old = make_temp_dir(base, target);
       fs::remove(old);
-      fs::rename(target, old);
+      if (::rename(target.c_str(), old.c_str()) != 0) {
+        if (errno != ENOENT)  // ENOENT: another run moved it away first
+          throw std::runtime_error("cannot move the old " + target.string() +
+                                   " aside: " + std::strerror(errno) + " (left in place)");
+        old.clear();
+      }
     }
-    fs::rename(tmp, target);
+    if (!rename_no_replace(tmp, target.string())) {
+      const int err = errno;
+      const bool taken = err == EEXIST || err == ENOTEMPTY;
+      std::string kept;
+      if (!old.empty() && !rename_no_replace(old, target.string())) {
+        if (errno == EEXIST || errno == ENOTEMPTY)
+          remove_quietly(old);  // superseded by the other run's result
+        else
+          kept = " (the previous result is in " + old + ")";
+      }
+      if (taken)
+        throw std::runtime_error(target.string() +
+                                 " was written by another run at the same time (its result is "
+                                 "kept; this run's results were discarded)");
+      throw std::runtime_error("cannot rename the results to " + target.string() + ": " +
+                               std::strerror(err) + kept);
+    }
     if (!old.empty()) remove_quietly(old);
 
     out << "bladerow run: " << case_path << " -> " << target.string() << " (" << c.runs.size()
@@ -162,10 +302,18 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
     return kExitOk;
   } catch (const Interrupted&) {
     remove_quietly(tmp);
+    remove_created();
     std::cerr << "\nbladerow run: interrupted; nothing written\n";
     return 130;
+  } catch (const fs::filesystem_error& e) {
+    remove_quietly(tmp);
+    remove_created();
+    std::string what = e.code().message();
+    if (!e.path1().empty()) what = e.path1().string() + ": " + what;
+    throw std::runtime_error("cannot write the results (" + what + "); nothing written");
   } catch (...) {
     remove_quietly(tmp);
+    remove_created();
     throw;
   }
 }

@@ -1,6 +1,13 @@
 #pragma once
 // A minimal JSON writer for results.json: objects, arrays, strings, numbers (shortest
 // round-trip; non-finite numbers become null), booleans. Keys and structure are the caller's.
+//
+// Strings are always valid UTF-8 JSON, whatever bytes they hold: well-formed UTF-8 passes
+// through, control characters are escaped (\n, \u001f, ...), and every byte that is not part
+// of a well-formed UTF-8 sequence (RFC 3629: overlong forms, surrogates, truncated sequences,
+// 0xC0/0xC1/0xF5..0xFF; e.g. a Latin-1 case-file name such as "caf\xe9.toml") is written as
+// \ufffd, the Unicode replacement character. Such a path in results.json is then a readable
+// description, not a byte-exact name.
 #include <string>
 #include <vector>
 
@@ -22,6 +29,7 @@ class JsonWriter {
   /// Array elements: key "".
   const std::string& str() const { return out_; }
 
+  /// s as a JSON string literal (quotes included), valid UTF-8 (see above).
   static std::string quote(const std::string& s);
 
  private:
