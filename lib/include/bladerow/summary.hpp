@@ -63,7 +63,8 @@ struct Summary {
   bool IsSolutionUsable() const {
     return status == Status::Converged || status == Status::Uncertified;
   }
-  /// "<status> [<method> via <path>]: <message> (<seconds> s)".
+  /// "<status> [<method> via <path>]: <message> (<seconds> s)"; " via <path>" only where the
+  /// path's name differs from the method's.
   std::string BriefReport() const;
 };
 

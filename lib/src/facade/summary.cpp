@@ -28,7 +28,7 @@ std::string Summary::BriefReport() const {
   char time[32];
   std::snprintf(time, sizeof time, "%.3g", seconds);
   std::string out = ToString(status) + " [" + ToString(method);
-  if (!path.empty()) out += " via " + path;
+  if (!path.empty() && path != ToString(method)) out += " via " + path;
   return out + "]: " + message + " (" + time + " s)";
 }
 
