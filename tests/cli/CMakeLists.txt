@@ -7,11 +7,16 @@ bladerow_add_test(test_cli test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>")
 add_dependencies(test_cli bladerow_cli)
 
-# bladerow run / validate / plot: the examples and small cases against the library, bad case files.
+# bladerow run / validate / plot: small cases against the library (test_cli_run); bad case files:
+# exit 2, the located message, nothing written (test_cli_bad_case).
 bladerow_add_test(test_cli_run test_cli_run.cpp)
 target_compile_definitions(test_cli_run PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
                                                 BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_run bladerow_cli)
+bladerow_add_test(test_cli_bad_case test_cli_bad_case.cpp)
+target_compile_definitions(test_cli_bad_case PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
+                                                     BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_bad_case bladerow_cli)
 
 # Every shipped Rotor-12 example run by the tool, its tables against the library (~100 s of CPU;
 # label `examples`: .ci/run skips it under the sanitizers).

@@ -13,7 +13,8 @@ bladerow_add_test(test_solvers
   test_whitehead_bound.cpp
   test_bad_input.cpp)
 
-# The paper reproduction (NASA Rotor 12): needs the Whitehead aerodynamics and reads its inputs
+# The paper reproduction (NASA Rotor 12; flutter figures, then forced response and the example
+# tables, shared helpers in rotor12_paper.hpp): needs the Whitehead aerodynamics and reads its inputs
 # from examples/rotor12/.
-bladerow_add_test(test_rotor12_paper test_rotor12_paper.cpp)
+bladerow_add_test(test_rotor12_paper test_rotor12_paper.cpp test_rotor12_response.cpp)
 target_compile_definitions(test_rotor12_paper PRIVATE BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
