@@ -1,6 +1,6 @@
 #pragma once
 // Which solver path serves each analysis of a run, and the memory a dense one needs: the rules
-// `bladerow validate` applies (case_reader.cpp) and docs/app.md "Solvers" states.
+// `bladerow validate` applies (case_schema.cpp) and docs/app.md "Solvers" states.
 //
 //  * A forced library path (solver.method = tuned, woodbury, krylov, schur, truncated) must
 //    serve every analysis of the case: tuned needs a tuned row, woodbury one elastic axis; the

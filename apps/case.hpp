@@ -35,7 +35,7 @@ std::string ToString(SolverMethod method);
 ///    formulations of solvers/, for every analysis);
 ///  * the library's SolverChoice names (fast/solver_choice.hpp): "auto", "dense", "tuned",
 ///    "woodbury", "krylov", "schur", "truncated", forcing that path for [response] and [modes]
-///    (case_reader.cpp rejects a forced path that does not serve an analysis of the case).
+///    (case_schema.cpp rejects a forced path that does not serve an analysis of the case).
 struct SolverSpec {
   std::string method = "automatic";    ///< as the case writes it
   std::optional<SolverChoice> forced;  ///< a library path forced; unset: automatic or e-matrix /
