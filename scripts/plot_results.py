@@ -19,6 +19,11 @@ tables are there:
   PREFIX_blades.png           the mistuned blade properties, when the blades differ
 Default FIGDIR: DIR/figures; default PREFIX: DIR's name without ".out" (several DIRs: each
 gets its own name as prefix, all figures go to FIGDIR).
+
+Exit status: 0 every figure written; 1 a plot failed (matplotlib, a write error); 2 bad input:
+a DIR that is not a result directory, a damaged results.json or table (truncated, not numbers,
+missing columns), an output folder that cannot be made. Errors are one line on stderr
+("plot_results.py: ..."), never a traceback.
 """
 import argparse
 import csv
@@ -27,6 +32,7 @@ import math
 import os
 import sys
 import textwrap
+import warnings
 
 import matplotlib
 
@@ -37,17 +43,41 @@ import numpy as np  # noqa: E402
 COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 
+class InputError(Exception):
+    """A damaged or missing input (exit status 2)."""
+
+
 def read_numeric(path):
     """A numeric CSV table as {column: array}."""
-    with open(path, encoding="utf-8") as f:
-        header = f.readline().strip().split(",")
-    data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    try:
+        with open(path, encoding="utf-8") as f:
+            header = f.readline().strip().split(",")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # an empty table: reported below, not warned about
+            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise InputError("%s: damaged table (%s)" % (path, one_line(e).split("; use")[0])) from None
+    if data.shape[0] == 0:
+        raise InputError("%s: damaged table (no rows)" % path)
+    if data.shape[1] != len(header):
+        raise InputError("%s: damaged table (%d columns in the header, %d in the rows)"
+                         % (path, len(header), data.shape[1]))
     return {name: data[:, j] for j, name in enumerate(header)}
 
 
 def read_rows(path):
-    with open(path, encoding="utf-8", newline="") as f:
-        return list(csv.DictReader(f))
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise InputError("%s: damaged table (%s)" % (path, one_line(e))) from None
+    if any(None in r or None in r.values() for r in rows):
+        raise InputError("%s: damaged table (a row with the wrong number of cells)" % path)
+    return rows
+
+
+def one_line(e):
+    return " ".join(str(e).split()) or type(e).__name__
 
 
 def run_dirs(result_dir, results):
@@ -329,6 +359,55 @@ def plot_blades(result_dir, results, out, prefix):
     save(fig, os.path.join(out, "%s_blades.png" % prefix))
 
 
+def load_results(d):
+    path = os.path.join(d, "results.json")
+    if not os.path.isfile(path):
+        raise InputError("%s is not a result directory (no results.json)" % d)
+    try:
+        with open(path, encoding="utf-8") as f:
+            results = json.load(f)
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise InputError("%s: damaged results.json (%s)" % (d, one_line(e))) from None
+    if not isinstance(results, dict) or results.get("format") != "bladerow-results" \
+            or not isinstance(results.get("runs"), list):
+        raise InputError("%s: results.json is not a bladerow result" % d)
+    return results
+
+
+NUMERIC_TABLES = ("eigenvalues.csv", "mode_shapes.csv", "mode_ibpa.csv", "response.csv",
+                  "response_tuned.csv", "blades.csv")
+TEXT_TABLES = ("flutter.csv", "response_peaks.csv", "flutter_crossings.csv")
+
+
+def check_tables(d, results):
+    """Every table of every run reads (before anything is drawn: bad input writes nothing)."""
+    for run in results["runs"]:
+        if not isinstance(run, dict) or not isinstance(run.get("dir"), str):
+            raise InputError("%s: results.json: a run without its directory" % d)
+        rd = os.path.join(d, run["dir"])
+        if not os.path.isdir(rd):
+            raise InputError("%s: the run folder %s is missing" % (d, rd))
+        for name in NUMERIC_TABLES + TEXT_TABLES:
+            path = os.path.join(rd, name)
+            if os.path.exists(path):
+                (read_numeric if name in NUMERIC_TABLES else read_rows)(path)
+        if os.path.exists(os.path.join(rd, "response.csv")):
+            for name in ("response_tuned.csv", "response_peaks.csv"):
+                if not os.path.exists(os.path.join(rd, name)):
+                    raise InputError("%s: %s is missing" % (d, os.path.join(rd, name)))
+
+
+def plot_dir(d, results, out, prefix):
+    os.makedirs(out, exist_ok=True)
+    for plot in (plot_eigenvalues, plot_mode_shapes, plot_flutter, plot_response, plot_blades):
+        try:
+            plot(d, results, out, prefix)
+        except (KeyError, IndexError, TypeError) as e:
+            # a field or table the run should have written is missing
+            raise InputError("%s: damaged result (%s: %s missing or malformed)"
+                             % (d, plot.__name__, one_line(e))) from None
+
+
 def main(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     p.add_argument("dirs", nargs="+", metavar="DIR", help="result directories of `bladerow run`")
@@ -336,23 +415,50 @@ def main(argv):
     p.add_argument("--prefix", help="file name prefix (default: DIR's name without .out)")
     a = p.parse_args(argv)
     if a.prefix and len(a.dirs) > 1:
-        sys.exit("plot_results.py: --prefix needs a single DIR")
-    for d in a.dirs:
-        path = os.path.join(d, "results.json")
-        if not os.path.exists(path):
-            sys.exit("plot_results.py: %s is not a result directory (no results.json)" % d)
-    for d in a.dirs:
-        with open(os.path.join(d, "results.json"), encoding="utf-8") as f:
-            results = json.load(f)
-        out = a.output or os.path.join(d, "figures")
-        os.makedirs(out, exist_ok=True)
-        prefix = a.prefix or os.path.basename(os.path.normpath(d)).removesuffix(".out")
-        plot_eigenvalues(d, results, out, prefix)
-        plot_mode_shapes(d, results, out, prefix)
-        plot_flutter(d, results, out, prefix)
-        plot_response(d, results, out, prefix)
-        plot_blades(d, results, out, prefix)
+        print("plot_results.py: --prefix needs a single DIR", file=sys.stderr)
+        return 2
+    try:
+        loaded = [(d, load_results(d)) for d in a.dirs]
+        for d, results in loaded:
+            check_tables(d, results)
+        for d, results in loaded:
+            out = a.output or os.path.join(d, "figures")
+            if os.path.exists(out) and not os.path.isdir(out):
+                raise InputError("output %s exists and is not a directory" % out)
+            try:
+                os.makedirs(out, exist_ok=True)
+            except OSError as e:
+                raise InputError("cannot make the output folder %s (%s)"
+                                 % (out, e.strerror or one_line(e))) from None
+            prefix = a.prefix or os.path.basename(os.path.normpath(d)).removesuffix(".out")
+            plot_dir(d, results, out, prefix)
+        sys.stdout.flush()
+    except InputError as e:
+        print("plot_results.py: %s" % e, file=sys.stderr)
+        return 2
+    except OSError as e:  # a write error (disk full, permissions) while saving or printing
+        where = " (%s)" % e.filename if getattr(e, "filename", None) else ""
+        print("plot_results.py: write error%s: %s" % (where, e.strerror or one_line(e)),
+              file=sys.stderr)
+        return 1
+    except Exception as e:  # noqa: BLE001  a plot failed: one line, no traceback
+        print("plot_results.py: a plot failed: %s: %s" % (type(e).__name__, one_line(e)),
+              file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    status = main(sys.argv[1:])
+    try:
+        sys.stdout.flush()
+    except OSError as e:
+        print("plot_results.py: cannot write to standard output: %s" % (e.strerror or e),
+              file=sys.stderr)
+        status = status or 1
+    # stdout may be unusable (a full disk): do not let the interpreter's shutdown flush it again
+    try:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    except OSError:
+        pass
+    sys.exit(status)
