@@ -87,6 +87,25 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
   expect_same_critical(got, ref);
 }
 
+// Method::Krylov: the least-stable subset path; the same V_F as the dense search, and the status
+// says whether every k was certified.
+TEST(FacadeFlutter, KrylovSubsetPathSaysWhetherItIsCertified) {
+  Problem p = rotor12_problem(random_row(32, DofModel::TorsionOnly, 0.002, 0.01, 11));
+  p.k_range = {0.4, 1.2, 6};
+  AnalysisOptions o;
+  o.method = Method::Krylov;
+  o.flutter.mu_tolerance = 1e-13;
+  o.flutter.refine_all = false;
+  const FlutterResult got = solve_flutter(p, o);
+  EXPECT_EQ(got.path, "least-stable");
+  EXPECT_EQ(got.method, Method::Krylov);
+  EXPECT_EQ(got.reason, "forced");
+  EXPECT_FALSE(got.search.all_branches);
+  EXPECT_EQ(got.status, got.search.certified ? Status::Converged : Status::Uncertified)
+      << got.BriefReport();
+  expect_same_critical(got, reference_search(p.row, p.k_range, EigenBackend::DensePhysical));
+}
+
 TEST(FacadeFlutter, PathsOfTheAutomaticRule) {
   AnalysisOptions o;
   o.flutter.refine_all = false;

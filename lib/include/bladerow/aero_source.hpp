@@ -34,6 +34,7 @@ class AeroSource {
   /// No source: every analysis returns Status::InvalidInput ("problem.aero").
   AeroSource();
   static AeroSource whitehead(const CascadeGeometry& geometry, const AeroOptions& options = {});
+  /// Throws std::invalid_argument when fn is empty.
   static AeroSource tables(AeroTableFn fn, std::string name = "user tables");
 
   /// "whitehead", the user's name, or "none".
