@@ -10,6 +10,10 @@
 namespace bladerow::cli {
 namespace {
 
+// A UTF-8 byte-order mark, as spreadsheets write it at the start of a CSV file: not part of the
+// first column's name.
+constexpr char kUtf8Bom[] = "\xEF\xBB\xBF";
+
 /// The cells of one line, trimmed of blanks; a trailing ',' gives a last empty cell.
 std::vector<std::string> split_cells(const std::string& s) {
   std::vector<std::string> cells;
@@ -55,6 +59,7 @@ class BladeCsvParser {
     std::string line;
     while (std::getline(in_, line)) {
       ++line_no_;
+      if (line_no_ == 1 && line.rfind(kUtf8Bom, 0) == 0) line.erase(0, sizeof(kUtf8Bom) - 1);
       if (line.find_first_not_of(" \t\r") == std::string::npos ||
           line[line.find_first_not_of(" \t")] == '#')
         continue;
@@ -83,10 +88,28 @@ class BladeCsvParser {
         }
       }
     }
+    if (!unique_columns()) return false;
     if (columns_.empty())
       return fail(req_.only_column.empty() ? "no blade-property column"
                                            : "no column named '" + req_.only_column + "'");
     values_.assign(columns_.size(), std::vector<double>(static_cast<std::size_t>(req_.blades)));
+    return true;
+  }
+
+  /// No column name twice (a later column would silently replace an earlier one), no two
+  /// property columns setting the same property ("a" and its alias "elastic_axis").
+  bool unique_columns() {
+    for (std::size_t j = 0; j < header_.size(); ++j)
+      for (std::size_t i = 0; i < j; ++i)
+        if (!header_[j].empty() && header_[i] == header_[j])
+          return fail("column '" + header_[j] + "' appears twice (columns " +
+                      std::to_string(i + 1) + " and " + std::to_string(j + 1) + ")");
+    for (std::size_t c = 0; c < columns_.size(); ++c)
+      for (std::size_t b = 0; b < c; ++b)
+        if (columns_[b].field == columns_[c].field)
+          return fail("columns '" + header_[static_cast<std::size_t>(columns_[b].index)] +
+                      "' and '" + header_[static_cast<std::size_t>(columns_[c].index)] +
+                      "' both set " + ToString(columns_[c].field));
     return true;
   }
 

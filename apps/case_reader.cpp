@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -16,6 +17,8 @@
 
 namespace bladerow::cli {
 namespace {
+
+constexpr char kUtf8Bom[] = "\xEF\xBB\xBF";
 
 bool valid_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
@@ -27,13 +30,19 @@ bool valid_name(const std::string& name) {
   return true;
 }
 
-/// The file's text, or a CaseError.
+/// The file's text without a UTF-8 byte-order mark (as some editors write it; it is not part
+/// of the TOML and is not recorded in results.json), or a CaseError.
 std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw CaseError({path + ": is a directory, not a case file"});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError({path + ": cannot read the case file"});
   std::ostringstream text;
   text << in.rdbuf();
-  return text.str();
+  std::string s = text.str();
+  if (s.rfind(kUtf8Bom, 0) == 0) s.erase(0, sizeof(kUtf8Bom) - 1);
+  return s;
 }
 
 toml::table parse(const std::string& text, const std::string& path) {

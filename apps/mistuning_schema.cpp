@@ -2,6 +2,7 @@
 // generated kinds (alternating, random-normal, rogue-blade) and explicit per-blade values,
 // inline or from a CSV table (blade_csv.hpp).
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -141,6 +142,12 @@ void read_table_file(Reader& r, const Scope& s, const RunSpec& run, Mistuning& m
   const std::string resolved =
       (!file->empty() && file->front() == '/') ? *file : directory_of(r.file()) + *file;
   m.file = resolved;
+  std::error_code ec;
+  if (std::filesystem::is_directory(resolved, ec)) {
+    r.error(s.find("file"), s.field("file"), "'" + resolved + "' is a directory, not a CSV file");
+    ok = false;
+    return;
+  }
   if (!std::ifstream(resolved)) {
     r.error(s.find("file"), s.field("file"), "cannot read '" + resolved + "'");
     ok = false;

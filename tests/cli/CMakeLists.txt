@@ -17,6 +17,10 @@ bladerow_add_test(test_cli_bad_case test_cli_bad_case.cpp)
 target_compile_definitions(test_cli_bad_case PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
                                                      BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_bad_case bladerow_cli)
+# Input files as users hand them over: byte-order marks, duplicated CSV columns, directories.
+bladerow_add_test(test_cli_input_files test_cli_input_files.cpp)
+target_compile_definitions(test_cli_input_files PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>")
+add_dependencies(test_cli_input_files bladerow_cli)
 
 # Every shipped Rotor-12 example run by the tool, its tables against the library (~100 s of CPU;
 # label `examples`: .ci/run skips it under the sanitizers).
@@ -31,3 +35,9 @@ bladerow_add_test(test_cli_fast test_cli_fast.cpp)
 target_compile_definitions(test_cli_fast PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>"
                                                  BLADEROW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_cli_fast bladerow_cli)
+
+# Hardening (issue 13): output safety of run, UTF-8 JSON, stdout write errors, aero's domain,
+# damaged input to plot (each input: exit status, one stderr line, nothing written).
+bladerow_add_test(test_cli_harden test_cli_harden.cpp)
+target_compile_definitions(test_cli_harden PRIVATE BLADEROW_CLI_PATH="$<TARGET_FILE:bladerow_cli>")
+add_dependencies(test_cli_harden bladerow_cli)
