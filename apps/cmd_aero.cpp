@@ -103,7 +103,7 @@ int run_aero(const std::vector<std::string>& args, std::ostream& out) {
   const double axis = p.real("--axis");
   AeroOptions options;
   if (p.has("--terms")) {
-    options.terms = static_cast<int>(p.integer("--terms", 0, AeroDomain::terms_max));
+    options.terms = static_cast<int>(p.integer("--terms", 0, 1 << 20));  // range: below
   }
 
   if (p.has("--blades") == p.has("--beta"))

@@ -34,13 +34,25 @@ import sys
 import textwrap
 import warnings
 
-import matplotlib
+np = None  # numpy, imported by load_numpy() once results.json has been read
+plt = None  # matplotlib.pyplot, imported by load_matplotlib() once the input has been checked
+COLORS = []
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
-COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+def load_numpy():
+    global np
+    import numpy
+    np = numpy
+
+
+def load_matplotlib():
+    """matplotlib (Agg) into the module's globals: ~0.5 s, so bad input is reported before it."""
+    global plt, COLORS
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot
+    plt = matplotlib.pyplot
+    COLORS = plt.rcParams["axes.prop_cycle"].by_key()["color"]
 
 
 class InputError(Exception):
@@ -419,8 +431,10 @@ def main(argv):
         return 2
     try:
         loaded = [(d, load_results(d)) for d in a.dirs]
+        load_numpy()
         for d, results in loaded:
             check_tables(d, results)
+        load_matplotlib()
         for d, results in loaded:
             out = a.output or os.path.join(d, "figures")
             if os.path.exists(out) and not os.path.isdir(out):
