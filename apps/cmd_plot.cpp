@@ -51,7 +51,9 @@ std::string find_script() {
 void check_results(const std::string& dir) {
   const fs::path json = fs::path(dir) / "results.json";
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw UsageError("bladerow plot: " + dir + " is not a directory");
+  if (!fs::is_directory(dir, ec))
+    throw UsageError("bladerow plot: " + dir + " is not a result directory (" +
+                     (fs::exists(dir, ec) ? "not a directory" : "no such directory") + ")");
   if (!fs::exists(json, ec))
     throw UsageError("bladerow plot: " + dir + " is not a result directory (no results.json)");
   if (!fs::is_regular_file(json, ec))

@@ -1,5 +1,6 @@
 #include "bladerow/aero/admissible_domain.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -138,7 +139,7 @@ DomainCheck check_aero_domain(const CascadeGeometry& geometry, double k, double 
   }
   const NearWork w = near_work(geometry, k, k_hi, options);
   if (!w.ok()) {
-    const double lowest = lowest_admissible_k(geometry, options);
+    const double lowest = lowest_admissible_k(geometry, options, k_max > 0.0 ? k_hi : 0.0);
     std::ostringstream why;
     why << "at s/c = " << num(geometry.gap_chord) << ", stagger " << num(geometry.stagger / kDegree)
         << " deg the near-upstream quadrature would need " << num(w.nodes) << " nodes ("
@@ -154,10 +155,13 @@ DomainCheck check_aero_domain(const CascadeGeometry& geometry, double k, double 
   return {};
 }
 
-double lowest_admissible_k(const CascadeGeometry& geometry, const AeroOptions& options) {
+double lowest_admissible_k(const CascadeGeometry& geometry, const AeroOptions& options,
+                           double k_max) {
   using D = AeroDomain;
   if (!check_geometry_domain(geometry)) return std::numeric_limits<double>::infinity();
-  const auto ok = [&](double k) { return near_work(geometry, k, k, options).ok(); };
+  const auto ok = [&](double k) {
+    return near_work(geometry, k, std::max(k, k_max), options).ok();
+  };
   if (ok(D::k_min)) return D::k_min;
   // The work falls with k at low k (the near region shortens like k^-1/2); scan in ln k for
   // the first admissible k, then bisect the step before it.

@@ -91,7 +91,9 @@ DomainCheck check_blades_domain(long blades);
 void require_domain(const DomainCheck& check);
 
 /// The lowest admissible k for the geometry (the near-upstream work bound; at least
-/// AeroDomain::k_min), with options.terms modes. +inf if no k is admissible.
-double lowest_admissible_k(const CascadeGeometry& geometry, const AeroOptions& options = {});
+/// AeroDomain::k_min), with options.terms modes; k_max > 0: the lowest k_min of a range
+/// [k_min, k_max] on one discretisation (AeroInterpolant). +inf if no k is admissible.
+double lowest_admissible_k(const CascadeGeometry& geometry, const AeroOptions& options = {},
+                           double k_max = 0.0);
 
 }  // namespace bladerow
