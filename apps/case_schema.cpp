@@ -8,6 +8,7 @@
 #include "analysis_paths.hpp"
 #include "analysis_registry.hpp"
 #include "blade_csv.hpp"
+#include "bladerow/aero/admissible_domain.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -194,9 +195,51 @@ void check_sweep_rows(Reader& r, const Scope& root, const RunSpec& run) {
   }
 }
 
+/// The library's admissible aerodynamic domain (bladerow/aero/admissible_domain.hpp) for every
+/// k (or k range, one discretisation as AeroInterpolant) the run's analyses evaluate, about the
+/// tuned blade's axis (and each swept axis): what the library would reject at run time is
+/// reported here, at the field the domain check names. One message per run.
+void check_aero_domain_of(Reader& r, const Scope& root, const RunSpec& run) {
+  struct Use {
+    const char* table;
+    double k, k_max, axis;
+  };
+  std::vector<Use> uses;
+  const double a = run.blade.a;
+  if (run.modes)
+    for (const double k : run.modes->k) uses.push_back({"modes", k, 0.0, a});
+  if (run.response) uses.push_back({"response", run.response->k, 0.0, a});
+  if (run.rootlocus)
+    uses.push_back({"rootlocus", run.rootlocus->range.k_min, run.rootlocus->range.k_max, a});
+  if (run.flutter)
+    uses.push_back({"flutter", run.flutter->range.k_min, run.flutter->range.k_max, a});
+  if (run.sweep) {
+    uses.push_back({"sweep", run.sweep->range.k_min, run.sweep->range.k_max, a});
+    if (run.sweep->parameter == SweepParameter::ElasticAxis)
+      for (const double v : run.sweep->values)
+        uses.push_back({"sweep", run.sweep->range.k_min, run.sweep->range.k_max, v});
+  }
+  for (const Use& u : uses) {
+    const DomainCheck c = check_aero_domain(run.geometry, u.k, u.axis, run.aero, u.k_max);
+    if (c) continue;
+    std::string table = u.table, key = u.k_max > 0.0 ? "k_min" : "k";
+    if (c.field == "gap_chord") table = "row", key = "gap_chord";
+    if (c.field == "stagger") table = "row", key = "stagger_deg";
+    if (c.field == "terms") table = "aero", key = "terms";
+    if (c.field == "elastic_axis")
+      key = u.axis == a ? "a" : "values", table = u.axis == a ? "blade" : "sweep";
+    if (c.field == "k" && c.message.rfind("k_max", 0) == 0) key = "k_max";
+    const Scope s = r.child(root, table);
+    const Found at = s.find(key);
+    r.error(at ? at : root.find(table), s.field(key), c.message);
+    return;
+  }
+}
+
 /// Checks that need the whole run: the rows the library will build.
 void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
   if (!ok) return;  // the row is incomplete: its own errors say why
+  check_aero_domain_of(r, root, run);
   const Found blade_table = root.find("blade");
   const Found mistuning_table = root.find("mistuning");
   const Found where = mistuning_table ? mistuning_table : blade_table;

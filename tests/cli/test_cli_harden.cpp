@@ -366,6 +366,42 @@ TEST(CliHarden, AeroRejectsOutsideTheDomainAndPrintsOnlyFiniteNumbers) {
   }
 }
 
+// validate rejects what the library's domain would reject at run time, located as
+// FILE:LINE: FIELD; run of the same file exits 2 with the same line and writes nothing.
+TEST(CliHarden, ValidateRejectsWhatTheAerodynamicsWould) {
+  const std::string root = scratch_dir("domain");
+  struct Edit {
+    std::string from, to, located;
+  };
+  const std::vector<Edit> edits = {
+      {"k = 0.7", "k = 100.0", ":15: modes.k: "},
+      {"k = 0.7", "k = [0.7, 1e-9]", ":15: modes.k: "},
+      {"gap_chord = 0.8", "gap_chord = 0.01", ":4: row.gap_chord: "},
+      {"stagger_deg = 40.0", "stagger_deg = 89.99", ":5: row.stagger_deg: "},
+      {"omega_alpha = 1.0", "omega_alpha = 1.0\na = 1000.0", ":13: blade.a: "},
+      {"[modes]", "[aero]\nterms = 2\n\n[modes]", ":15: aero.terms: "},
+      {"[modes]\nk = 0.7", "[flutter]\nk_min = 0.2\nk_max = 50.0", ":16: flutter.k_max: "},
+      {"[modes]\nk = 0.7",
+       "[response]\nk = 41.0\nengine_orders = [1]\nomega_min = 0.9\n"
+       "omega_max = 1.1",
+       ":15: response.k: "},
+  };
+  for (const Edit& e : edits) {
+    std::string text = kCase;
+    text.replace(text.find(e.from), e.from.size(), e.to);
+    const std::string file = root + "/case.toml";
+    write_file(file, text);
+    const auto before = snapshot(root);
+    const Result v = run_cli({"validate", file});
+    expect_refused(v, 2, file + e.located, e.to);
+    EXPECT_NE(v.err.find("admissible"), std::string::npos) << v.err;
+    const Result r = run_cli({"run", file, "-o", root + "/out/x", "-q"});
+    expect_refused(r, 2, file + e.located, e.to);
+    EXPECT_EQ(snapshot(root), before) << e.to;
+  }
+  fs::remove_all(root);
+}
+
 // ---- plot ------------------------------------------------------------------------------------
 
 TEST(CliHarden, PlotReportsDamageInOneLine) {
