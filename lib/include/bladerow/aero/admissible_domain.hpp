@@ -31,9 +31,11 @@
 //       nodes x 256 modes exhausted memory: std::bad_alloc after ~470 MB).
 //   near-upstream work (geometry and k together)   nodes <= 131072 and nodes x modes <= 2^23
 //       A wide gap at a low k needs a long near region (L = min(s/cos, max(4, 3
-//       sqrt(s/(k cos))))): at s/c = 1e5 the lowest admissible k is ~6e-3 (1.1e5 nodes at
-//       k = 0.01). The check names k and gives the lowest admissible k for the geometry.
-//       The bound keeps one interblade phase angle under ~8 MB and ~0.5 s to build.
+//       sqrt(s/(k cos))))): unstaggered, the lowest admissible k is 6.7e-3 at s/c = 1e5
+//       (1.1e5 nodes at k = 0.01), 6.7e-4 at s/c = 1e4, 1e-6 from s/c = 1000 down. The check
+//       names k and gives the lowest admissible k for the geometry. The bound keeps one
+//       interblade phase angle under ~8 MB (near velocities, far moments) and ~0.4 s to build
+//       (measured: s/c = 1e5, k = 0.0068, 56 phase angles: 21 s, 19 MB).
 //   elastic_axis a                          |a| <= 100 semichords (50 chords)
 //       The coefficients about a grow like a^2 (overflow near 1e154); the bound keeps the
 //       cancellation in l_aa below 1e4 x the round-off of the mid-chord coefficients.
