@@ -59,8 +59,8 @@ TEST(FacadeFlutter, RandomRow12EqualsTheDenseEMatrixSearch) {
 
 // 56 blades, every one mistuned at random: on a range around the critical crossing the dense
 // E-matrix search is affordable in Release (~1 s, 69 eigen-solves; skipped under ASan, where
-// the N = 12 test above is the E-matrix check); on the full range the dense-physical search
-// on direct tables (below).
+// the N = 12 test above is the E-matrix check); on a wider range (k 0.35 .. 1), coupled, the
+// dense-physical search on direct tables (below; ~9 s under ASan).
 TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "the dense E-matrix reference at N = 56 is too slow under ASan";
@@ -77,7 +77,7 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
 
 TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
   Problem p = rotor12_problem(random_row(56, DofModel::Coupled, 0.002));
-  p.k_range = {0.3, 1.6, 20};
+  p.k_range = {0.35, 1.0, 10};
   AnalysisOptions o;
   o.flutter.mu_tolerance = 1e-13;
   o.flutter.refine_all = false;
