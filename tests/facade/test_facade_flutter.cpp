@@ -1,5 +1,5 @@
 // solve_flutter against the dense references of the flutter code: the E-matrix search of every
-// branch (eq. 10-12 literally, Eigen's eigen-solver, direct tables) and, on the full range of
+// branch (eq. 10-12 literally, Eigen's eigen-solver, direct tables) and, on a wider range of
 // a 56-blade row, the dense-physical search on direct tables (the façade reads the problem's
 // interpolated tables and picks its path itself).
 #include <gtest/gtest.h>
