@@ -68,12 +68,13 @@ def read_numeric(path):
             warnings.simplefilter("ignore")  # an empty table: reported below, not warned about
             data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
     except (OSError, UnicodeDecodeError, ValueError) as e:
-        raise InputError("%s: damaged table (%s)" % (path, one_line(e).split("; use")[0])) from None
+        raise InputError("%s: damaged table (%s)"
+                         % (os.path.normpath(path), one_line(e).split("; use")[0])) from None
     if data.shape[0] == 0:
-        raise InputError("%s: damaged table (no rows)" % path)
+        raise InputError("%s: damaged table (no rows)" % os.path.normpath(path))
     if data.shape[1] != len(header):
         raise InputError("%s: damaged table (%d columns in the header, %d in the rows)"
-                         % (path, len(header), data.shape[1]))
+                         % (os.path.normpath(path), len(header), data.shape[1]))
     return {name: data[:, j] for j, name in enumerate(header)}
 
 
@@ -82,9 +83,10 @@ def read_rows(path):
         with open(path, encoding="utf-8", newline="") as f:
             rows = list(csv.DictReader(f))
     except (OSError, UnicodeDecodeError, csv.Error) as e:
-        raise InputError("%s: damaged table (%s)" % (path, one_line(e))) from None
+        raise InputError("%s: damaged table (%s)" % (os.path.normpath(path), one_line(e))) from None
     if any(None in r or None in r.values() for r in rows):
-        raise InputError("%s: damaged table (a row with the wrong number of cells)" % path)
+        raise InputError("%s: damaged table (a row with the wrong number of cells)"
+                         % os.path.normpath(path))
     return rows
 
 
