@@ -75,6 +75,7 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
   expect_same_critical(got, reference_search(p.row, p.k_range, EigenBackend::DenseEMatrix));
 }
 
+// The row of tests/consumer/main.cpp (V_F/(b omega0) = 2.00201100322 there).
 TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
   Problem p = rotor12_problem(random_row(56, DofModel::Coupled, 0.002));
   p.k_range = {0.35, 1.0, 10};

@@ -77,7 +77,7 @@ TEST(FacadeModes, LeastStableEqualsTheDenseEigenvalues) {
 TEST(FacadeModes, AllModesEqualTheDenseEigenvalues) {
   const double k = 1.2;
   for (const Case& c : cases()) {
-    if (!serves(c.method, Analysis::AllModes)) continue;
+    if (!serves(c.method, AnalysisKind::AllModes)) continue;
     SCOPED_TRACE(c.name);
     Problem p = rotor12_problem(c.row);
     AnalysisOptions o;

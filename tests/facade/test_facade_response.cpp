@@ -24,6 +24,7 @@ TEST(FacadeResponse, EqualsTheDenseSolveOnEveryPath) {
     Method method;
   };
   const std::vector<Case> cases{
+      // the response of tests/consumer/main.cpp (R = 11, omega/omega0 = 1)
       {"random/automatic", random_row(56, DofModel::Coupled, 0.002), Method::Automatic},
       {"random/dense-physical", random_row(56, DofModel::Coupled, 0.002), Method::DensePhysical},
       {"random/schur", random_row(20, DofModel::Coupled, 0.002), Method::Schur},

@@ -138,13 +138,13 @@ TEST(FacadeMethod, NamesRoundTripAndMappingsInvert) {
     if (const auto c = solver_choice(m)) {
       EXPECT_EQ(method_of(*c), m);
     }
-    EXPECT_EQ(serves(m, Analysis::Flutter), eigen_backend(m).has_value());
+    EXPECT_EQ(serves(m, AnalysisKind::Flutter), eigen_backend(m).has_value());
   }
   EXPECT_EQ(method_of(EigenBackend::LeastStable), Method::Krylov);
   EXPECT_EQ(method_of(SolverChoice::Dense), Method::DensePhysical);
   EXPECT_THROW(MethodFromString("fastest"), std::invalid_argument);
-  EXPECT_FALSE(serves(Method::Schur, Analysis::AllModes));
-  EXPECT_TRUE(serves(Method::Schur, Analysis::Sweep));
+  EXPECT_FALSE(serves(Method::Schur, AnalysisKind::AllModes));
+  EXPECT_TRUE(serves(Method::Schur, AnalysisKind::Sweep));
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ enum class Method {
 };
 
 /// The analyses of analysis.hpp (the columns of the table).
-enum class Analysis { Flutter, AllModes, LeastStable, Response, Sweep };
+enum class AnalysisKind { Flutter, AllModes, LeastStable, Response, Sweep };
 
 /// "automatic", "dense-e-matrix", "dense-physical", "tuned", "periodic", "woodbury", "krylov",
 /// "schur", "truncated".
@@ -60,10 +60,10 @@ Method MethodFromString(const std::string& name);
 const std::vector<Method>& all_methods();
 
 /// "flutter", "all-modes", "least-stable", "response", "sweep".
-std::string ToString(Analysis analysis);
+std::string ToString(AnalysisKind analysis);
 
 /// True when the table above has an entry for (method, analysis).
-bool serves(Method method, Analysis analysis);
+bool serves(Method method, AnalysisKind analysis);
 /// The flutter search's back-end of `method` (the table's first column); nullopt: "-".
 std::optional<EigenBackend> eigen_backend(Method method);
 /// The fast-path choice of `method` (Automatic -> Auto, DensePhysical -> Dense, and the

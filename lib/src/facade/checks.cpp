@@ -11,7 +11,7 @@ void require_k(double k) {
   }
 }
 
-void require_serves(Method method, Analysis analysis) {
+void require_serves(Method method, AnalysisKind analysis) {
   if (!serves(method, analysis)) {
     throw std::invalid_argument("options.method '" + ToString(method) + "' does not serve the " +
                                 ToString(analysis) + " analysis (method.hpp's table)");

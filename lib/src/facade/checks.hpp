@@ -25,7 +25,7 @@ inline void require(const std::string& message) {
 /// k > 0 and finite ("k must be ...").
 void require_k(double k);
 /// options.method serves `analysis` (method.hpp's table).
-void require_serves(Method method, Analysis analysis);
+void require_serves(Method method, AnalysisKind analysis);
 
 /// Runs body() and records its wall time in out.seconds; an exception becomes out.status and
 /// out.message (summary.hpp). body sets the status on success.

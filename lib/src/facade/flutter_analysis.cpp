@@ -34,7 +34,7 @@ FlutterResult solve_flutter(Problem& problem, const AnalysisOptions& options) {
   detail::guarded(out, [&] {
     detail::require(detail::row_and_source_error(problem));
     detail::require(detail::k_range_error(problem.k_range));
-    detail::require_serves(options.method, Analysis::Flutter);
+    detail::require_serves(options.method, AnalysisKind::Flutter);
     const BladeRow& row = problem.row;
     FlutterOptions o = options.flutter;
     o.locus.k_min = problem.k_range.k_min;

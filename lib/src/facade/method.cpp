@@ -62,33 +62,33 @@ const std::vector<Method>& all_methods() {
   return methods;
 }
 
-std::string ToString(Analysis analysis) {
+std::string ToString(AnalysisKind analysis) {
   switch (analysis) {
-    case Analysis::Flutter:
+    case AnalysisKind::Flutter:
       return "flutter";
-    case Analysis::AllModes:
+    case AnalysisKind::AllModes:
       return "all-modes";
-    case Analysis::LeastStable:
+    case AnalysisKind::LeastStable:
       return "least-stable";
-    case Analysis::Response:
+    case AnalysisKind::Response:
       return "response";
-    case Analysis::Sweep:
+    case AnalysisKind::Sweep:
       return "sweep";
   }
   return "?";
 }
 
-bool serves(Method method, Analysis analysis) {
+bool serves(Method method, AnalysisKind analysis) {
   const Entry& e = entry(method);
   switch (analysis) {
-    case Analysis::Flutter:
+    case AnalysisKind::Flutter:
       return e.backend.has_value();
-    case Analysis::AllModes:
+    case AnalysisKind::AllModes:
       return e.all_modes;
-    case Analysis::LeastStable:
+    case AnalysisKind::LeastStable:
       return e.least_stable;
-    case Analysis::Response:
-    case Analysis::Sweep:
+    case AnalysisKind::Response:
+    case AnalysisKind::Sweep:
       return e.response;
   }
   return false;

@@ -50,7 +50,8 @@ ModesResult modes_at(Problem& problem, double k, const AnalysisOptions& options,
   detail::guarded(out, [&] {
     detail::require(detail::row_and_source_error(problem));
     detail::require_k(k);
-    detail::require_serves(options.method, least ? Analysis::LeastStable : Analysis::AllModes);
+    detail::require_serves(options.method,
+                           least ? AnalysisKind::LeastStable : AnalysisKind::AllModes);
     const BladeRow& row = problem.row;
     const int unknowns = row.size() * dofs_per_blade(row.dof);
     if (least && (options.count < 1 || options.count > unknowns)) {

@@ -12,7 +12,7 @@ namespace bladerow {
 namespace {
 
 void check_inputs(const Problem& problem, double k, const WakeExcitation& excitation,
-                  const std::vector<double>& ratios, Analysis analysis, Method method) {
+                  const std::vector<double>& ratios, AnalysisKind analysis, Method method) {
   detail::require(detail::row_and_source_error(problem));
   detail::require_k(k);
   detail::require_serves(method, analysis);
@@ -105,7 +105,7 @@ ResponseResult solve_forced_response(Problem& problem, double k, const WakeExcit
   out.requested = out.method = options.method;
   detail::guarded(out, [&] {
     const std::vector<double> ratios{omega_ratio};
-    check_inputs(problem, k, excitation, ratios, Analysis::Response, options.method);
+    check_inputs(problem, k, excitation, ratios, AnalysisKind::Response, options.method);
     out.response = responses(problem, k, excitation, ratios, options, true, out, out.fast).front();
     out.message = describe({out.response}, k, excitation.engine_order);
     set_status(out, out.fast);
@@ -120,7 +120,7 @@ SweepResult solve_response_sweep(Problem& problem, double k, const WakeExcitatio
   out.k = k;
   out.requested = out.method = options.method;
   detail::guarded(out, [&] {
-    check_inputs(problem, k, excitation, omega_ratios, Analysis::Sweep, options.method);
+    check_inputs(problem, k, excitation, omega_ratios, AnalysisKind::Sweep, options.method);
     if (omega_ratios.empty()) throw std::invalid_argument("omega_ratios must not be empty");
     out.responses = responses(problem, k, excitation, omega_ratios, options, false, out, out.fast);
     out.message = describe(out.responses, k, excitation.engine_order);
