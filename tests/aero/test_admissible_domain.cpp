@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <random>
 #include <string>
 
 #include "bladerow/aero/admissible_domain.hpp"
@@ -130,6 +131,45 @@ TEST(AdmissibleDomain, WideGapLowestK) {
   EXPECT_TRUE(finite(cascade_coefficients(wide, 0.01, 0.7, 0.0)));
   expect_rejected([&] { cascade_coefficients(wide, 0.5 * lowest, 0.7, 0.0); }, "k");
   EXPECT_EQ(lowest_admissible_k(kRotor12), D::k_min);
+}
+
+// Property: for random inputs on both sides of every bound, the entry point accepts exactly
+// what the check accepts (so the tool, which calls the check, and the library agree), with the
+// check's message, and what it accepts is finite.
+TEST(AdmissibleDomain, EntryPointAgreesWithTheCheck) {
+  std::mt19937_64 rng(13);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto log_uniform = [&](double lo, double hi) {
+    return std::exp(std::log(lo) + (std::log(hi) - std::log(lo)) * u(rng));
+  };
+  int accepted = 0, rejected = 0;
+  for (int i = 0; i < 60; ++i) {
+    CascadeGeometry g;
+    g.gap_chord = log_uniform(0.005, 4e5);
+    g.stagger = (-90.0 + 180.0 * u(rng)) * kDeg;
+    const double k = log_uniform(1e-8, 200.0);
+    const double a = (u(rng) < 0.8 ? 2.0 : 300.0) * (2.0 * u(rng) - 1.0);
+    const int terms = u(rng) < 0.7 ? 0 : static_cast<int>(600 * u(rng));
+    // Inside but expensive (wide gap near the low-k bound, stagger near 88 deg): ~0.1-0.4 s
+    // each; the bounds themselves are tested above. Keep the test fast.
+    const DomainCheck check = check_aero_domain(g, k, a, AeroOptions{terms});
+    if (check.ok && (g.gap_chord > 1e3 || std::abs(g.stagger) > 80 * kDeg || terms > 128)) continue;
+    try {
+      const AeroCoefficients c =
+          cascade_coefficients(g, k, 2.0 * M_PI * u(rng), a, AeroOptions{terms});
+      EXPECT_TRUE(check.ok) << "accepted what the check rejects: " << check.message;
+      EXPECT_TRUE(finite(c)) << g.gap_chord << " " << g.stagger / kDeg << " " << k << " " << a;
+      ++accepted;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_FALSE(check.ok) << "rejected what the check accepts: " << e.what();
+      if (!check.ok) {
+        EXPECT_EQ(std::string(e.what()), check.message);
+      }
+      ++rejected;
+    }
+  }
+  EXPECT_GT(accepted, 5);
+  EXPECT_GT(rejected, 5);
 }
 
 }  // namespace

@@ -36,6 +36,9 @@ int resolve_terms(const AeroOptions& options, double gap_semichords, double stag
 
 void check_cascade_input(const CascadeGeometry& geometry, double k, double beta,
                          double elastic_axis, const AeroOptions& options, double k_max) {
+  // The admissible domain first (it covers non-finite values too), so that the message is the
+  // check's, as the tool prints it; the older checks below remain as a second line.
+  require_domain(check_aero_domain(geometry, k, elastic_axis, options, k_max));
   geometry.validate();
   options.validate();
   require_finite(k, "k (reduced frequency)");
@@ -46,7 +49,6 @@ void check_cascade_input(const CascadeGeometry& geometry, double k, double beta,
   }
   require_finite(beta, "beta (interblade phase angle)");
   require_finite(elastic_axis, "elastic_axis (a)");
-  require_domain(check_aero_domain(geometry, k, elastic_axis, options, k_max));
 }
 
 }  // namespace bladerow::detail
