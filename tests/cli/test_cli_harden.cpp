@@ -210,7 +210,13 @@ TEST(CliHarden, ConcurrentLoserPrintsOneCleanLine) {
                           " && until { set -- .out.partial-*; [ -e \"$1\" ]; } || "
                           "[ -e run.status ]; do :; done; "
                           "mkdir out && echo '{\"winner\": 1}' > out/results.json; wait";
-  ASSERT_EQ(shell("sh -c " + quoted(cmd)), 0);
+  // If the shell was not scheduled while the run computed (~0.1 s), the run simply succeeds
+  // (status 0): try again, up to three times, rather than fail on a loaded machine.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    ASSERT_EQ(shell("sh -c " + quoted(cmd)), 0);
+    if (slurp(root + "/run.status") != "0\n") break;
+    fs::remove_all(root + "/out");
+  }
   const std::string err = slurp(root + "/run.err");
   EXPECT_EQ(slurp(root + "/run.status"), "1\n") << err;
   EXPECT_TRUE(one_line(err)) << err;
