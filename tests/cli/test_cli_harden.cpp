@@ -215,7 +215,7 @@ TEST(CliHarden, ConcurrentLoserPrintsOneCleanLine) {
   for (int attempt = 0; attempt < 3; ++attempt) {
     ASSERT_EQ(shell("sh -c " + quoted(cmd)), 0);
     if (slurp(root + "/run.status") != "0\n") break;
-    fs::remove_all(root + "/out");
+    for (const char* f : {"/out", "/run.status", "/run.err", "/run.out"}) fs::remove_all(root + f);
   }
   const std::string err = slurp(root + "/run.err");
   EXPECT_EQ(slurp(root + "/run.status"), "1\n") << err;
