@@ -49,6 +49,9 @@ void LeastStableOptions::validate() const {
   if (shift && !(std::isfinite(shift->real()) && std::isfinite(shift->imag()))) {
     bad("shift must be finite");
   }
+  if (start.size() > 0 && !(start.allFinite() && start.norm() > 0.0)) {
+    bad("start must be finite and non-zero (or empty)");
+  }
   krylov.validate();
 }
 
@@ -186,6 +189,11 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
     throw std::invalid_argument("least_stable_eigen: count = " + std::to_string(options.count) +
                                 " exceeds the N d = " + std::to_string(n) + " eigenvalues");
   }
+  if (options.start.size() > 0 && options.start.size() != n) {
+    throw std::invalid_argument("least_stable_eigen: start has length " +
+                                std::to_string(options.start.size()) +
+                                ", not N d = " + std::to_string(n));
+  }
 
   // Tuned spectrum of the mean blade: the shift and the Bauer-Fike discs.
   BladeRow mean_row = make_tuned_row(row.size(), mean_blade(row), row.dof);
@@ -276,10 +284,13 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
     const int ncv =
         std::min(n, options.subspace > 0 ? options.subspace : std::max(3 * search, search + 30));
     const MistunedEigenOperator op(solver);
-    // Deterministic start with every component non-zero.
-    Eigen::VectorXcd start(n);
-    const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
-    for (int i = 0; i < n; ++i) start(i) = cd(z[2 * i], z[2 * i + 1]);
+    // The caller's start, else a deterministic one with every component non-zero.
+    Eigen::VectorXcd start = options.start;
+    if (start.size() == 0) {
+      start.resize(n);
+      const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
+      for (int i = 0; i < n; ++i) start(i) = cd(z[2 * i], z[2 * i + 1]);
+    }
     auto run_shift = [&](cd sigma) {
       const MistunedShiftSolver shift_solver =
           op.shift_solver(sigma, options.preconditioner, options.coarse_waves);

@@ -70,6 +70,20 @@ BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocus
       ambiguous = false;
       return std::move(*local);
     }
+  } else if (std::optional<ModeSet> near = model.solve_near(
+                 p.group, k, aero.table(k), predicted + cd(0.0, 0.1 * separation), nearer.vector)) {
+    // No group matrix (the least-stable subset): the few eigenpairs nearest the prediction,
+    // accepted on the same terms as a continuation (an unambiguous match within a quarter of
+    // the bracket's separation), else the whole subset is solved below. The shift is a tenth
+    // of the separation off the prediction: a shift on the eigenvalue itself makes the
+    // iterative shift solves stall, and the branch stays the eigenvalue nearest the shift.
+    const SingleMatch m = match_one(predicted, nearer.vector, *near, options.tracking);
+    const cd g = near->gamma[static_cast<std::size_t>(m.index)];
+    if (!m.ambiguous && std::abs(g - predicted) <= 0.25 * separation) {
+      ++counters.local_solves;
+      ambiguous = false;
+      return sample_of(*near, m.index);
+    }
   }
   ModeSet set = solve_group(model, aero, p.group, k, expected_modes, counters);
   const SingleMatch m = match_one(predicted, nearer.vector, set, options.tracking);

@@ -179,6 +179,54 @@ class LeastStableModel final : public SpectralModel {
     }
     const bool all_unstable_inside = result.modes.back().frequency.mu_bar <= 0.0;
     if (!(summary.certified && all_unstable_inside)) ++uncertified_;
+    return to_set(k, result);
+  }
+
+  /// kNearCount eigenpairs nearest `shift` (one shift-invert run, started from `start`): a
+  /// local solve of the refinement costs a fraction of a whole subset solve (fewer Ritz values,
+  /// a Krylov space started from the branch's own mode). Not counted as uncertified: the
+  /// refinement accepts such a point only as a continuation of a tracked branch.
+  std::optional<ModeSet> solve_near(int group, double k, const AeroTable& table, cd shift,
+                                    const Eigen::VectorXcd& start) const override {
+    check_group(group, 1, "least-stable");
+    const int d = dofs_per_blade(row_.dof);
+    const int unknowns = row_.size() * d;
+    if (unknowns < kNearCount + 2 || start.size() != 2 * static_cast<Eigen::Index>(row_.size())) {
+      return std::nullopt;
+    }
+    LeastStableOptions near = options_;
+    near.count = kNearCount;
+    near.search = kNearCount;
+    near.max_shifts = 1;
+    near.shift = shift;
+    // The group-local vector is the N x 2 blade matrix, column-major; the operator's order is
+    // blade-major over the kept DOFs.
+    const Eigen::Map<const Eigen::MatrixXcd> blades(start.data(), row_.size(), 2);
+    near.start.resize(unknowns);
+    for (int s = 0; s < row_.size(); ++s) {
+      for (int j = 0; j < d; ++j) near.start(s * d + j) = blades(s, full_dof_index(row_.dof, j));
+    }
+    if (!(near.start.norm() > 0.0)) near.start.resize(0);
+    try {
+      const EigenResult result = least_stable_eigen(row_, table, near);
+      if (result.modes.empty()) return std::nullopt;
+      return to_set(k, result);
+    } catch (const std::runtime_error&) {
+      // A shift solve that stalls or is singular: the caller solves the whole subset instead.
+      return std::nullopt;
+    }
+  }
+
+  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
+    check_group(group, 1, "least-stable");
+    return mode_from_blades(gamma, x, row_.size());
+  }
+
+ private:
+  static constexpr int kNearCount = 6;
+
+  ModeSet to_set(double k, const EigenResult& result) const {
+    const int n = static_cast<int>(result.modes.size());
     ModeSet set;
     set.k = k;
     const Eigen::Index length = 2 * static_cast<Eigen::Index>(row_.size());
@@ -194,12 +242,6 @@ class LeastStableModel final : public SpectralModel {
     return set;
   }
 
-  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
-    check_group(group, 1, "least-stable");
-    return mode_from_blades(gamma, x, row_.size());
-  }
-
- private:
   BladeRow row_;
   LeastStableOptions options_;
   mutable int uncertified_ = 0;

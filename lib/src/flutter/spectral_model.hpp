@@ -26,6 +26,7 @@
 #include <Eigen/Core>
 #include <complex>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,15 @@ class SpectralModel {
   /// the least-stable subset); the crossing refinement then re-solves the whole group.
   virtual Eigen::MatrixXcd group_matrix(int /*group*/, const AeroTable& /*table*/) const {
     return {};
+  }
+  /// The few eigenpairs of `group` nearest `shift` at the table's k, the Krylov space started
+  /// from `start` (a group-local vector of a nearby k): the crossing refinement's local solve
+  /// for back-ends without a group matrix (the least-stable subset). Unlike solve(), the set
+  /// may hold eigenvalues outside the tracked subset. Empty when the back-end has none.
+  virtual std::optional<ModeSet> solve_near(int /*group*/, double /*k*/, const AeroTable& /*table*/,
+                                            std::complex<double> /*shift*/,
+                                            const Eigen::VectorXcd& /*start*/) const {
+    return std::nullopt;
   }
   /// argmax_r |Y_r| of a group-local vector (0 when group_matrix is empty).
   virtual int dominant_wave(int /*group*/, const Eigen::VectorXcd& /*local*/) const { return 0; }

@@ -36,6 +36,7 @@
 // spectrum. Rows with mistuned elastic axes get no bound (certified = false).
 //
 // Small problems (N d < search + 2, where Arnoldi has no room) use the dense eigen-solve.
+#include <Eigen/Core>
 #include <complex>
 #include <optional>
 #include <string>
@@ -62,6 +63,10 @@ struct LeastStableOptions {
   int max_restarts = 300;    ///< ARPACK update iterations, >= 1
   int max_shifts = 2;        ///< shift-invert runs at most (see "Shifts" above), >= 1
   std::optional<std::complex<double>> shift;  ///< unset: chosen from the tuned eigenvalues
+  /// The Arnoldi start vector (length N d, blade s's DOF j at s d + j, the operator's order,
+  /// mistuned_eigen_operator.hpp), e.g. modes of a nearby k for a continuation; empty: a fixed
+  /// pseudo-random vector. Must be finite and non-zero.
+  Eigen::VectorXcd start;
   KrylovOptions krylov = eigen_krylov_defaults();
   /// Of the shift solves (mistuned_eigen_operator.hpp).
   ShiftPreconditioner preconditioner = ShiftPreconditioner::Auto;
