@@ -74,6 +74,38 @@ TEST(LeastStableFast, OperatorProductAndShiftSolveMatchDensePhysical) {
   EXPECT_LE((shifted * z - x).norm(), 1e-11 * x.norm());
 }
 
+// A caller's start vector (a continuation's, LeastStableOptions::start) changes the Krylov
+// space, not the answer: the same least stable eigenvalues as the default start and the dense
+// solve, from the modes of a nearby k and from a mode of another branch.
+TEST(LeastStableFast, StartVectorGivesTheSameModes) {
+  const int n = 24;
+  const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Random, true);
+  const AeroTable table = fasttest::decaying_table(n, 524, 0.0);
+  LeastStableOptions options;
+  options.count = 6;
+  const EigenResult cold = least_stable_eigen(row, table, options);
+  const EigenResult dense = eigen_e_matrix(row, table);
+  ASSERT_EQ(static_cast<int>(cold.modes.size()), options.count);
+  for (int variant = 0; variant < 2; ++variant) {
+    LeastStableOptions warm = options;
+    warm.start = Eigen::VectorXcd::Zero(2 * n);
+    const Eigenmode& from = variant == 0 ? cold.modes[1] : dense.modes.back();
+    for (int s = 0; s < n; ++s) warm.start.segment(2 * s, 2) = from.blades.row(s).transpose();
+    const EigenResult again = least_stable_eigen(row, table, warm);
+    ASSERT_EQ(again.modes.size(), cold.modes.size());
+    for (int i = 0; i < options.count; ++i) {
+      EXPECT_LE(std::abs(again.modes[i].gamma - cold.modes[i].gamma), 1e-10) << i;
+      EXPECT_LE(std::abs(again.modes[i].frequency.mu_bar - dense.modes[i].frequency.mu_bar), 1e-10)
+          << i;
+    }
+  }
+  LeastStableOptions bad = options;
+  bad.start = Eigen::VectorXcd::Zero(2 * n);
+  EXPECT_THROW(bad.validate(), std::invalid_argument);  // zero
+  bad.start = Eigen::VectorXcd::Ones(5);
+  EXPECT_THROW(least_stable_eigen(row, table, bad), std::invalid_argument);  // wrong length
+}
+
 TEST(LeastStableFast, BadOptions) {
   LeastStableOptions o;
   o.count = 0;
