@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "flutter/assignment.hpp"
+#include "linalg/dense_product.hpp"
 
 namespace bladerow::detail {
 
@@ -80,7 +81,9 @@ BranchMatch match_branches(const std::vector<cd>& predicted,
   BranchMatch match;
   if (n <= options.dense_limit) {
     // Every overlap (one product, O(n^2 L)) and the optimal assignment (O(n^3)).
-    overlap = (previous_vectors.adjoint() * next.vectors).cwiseAbs();
+    Eigen::MatrixXcd inner(n, n);
+    dense_product(previous_vectors.adjoint(), next.vectors, inner);  // zgemm (linalg/)
+    overlap = inner.cwiseAbs();
     Eigen::MatrixXd cost(n, n);
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j) cost(i, j) = cost_of(i, j);
