@@ -16,63 +16,25 @@
 #include <string>
 #include <vector>
 
+#include "cli_cases.hpp"
 #include "cli_process.hpp"
 
 namespace bladerow::clitest {
 namespace {
 
 // A small row (N = 4), one [modes] k: runs in a few ms.
-const char* kCase = R"(title = "hardening"
-[row]
-blades = 4
-gap_chord = 0.8
-stagger_deg = 40.0
-dof = "coupled"
-
-[blade]
-mu = 60.0
-r_alpha = 0.6
-omega_h = 0.6
-omega_alpha = 1.0
-
-[modes]
-k = 0.7
-)";
+const std::string kCase = "title = \"hardening\"\n" + small_row(4) + "\n[modes]\nk = 0.7\n";
 
 // ~0.1 s of computation (a root locus of 400 k on 16 blades): long enough for the race test to
 // act while the run computes.
-const char* kRaceCase = R"(title = "race"
-[row]
-blades = 16
-gap_chord = 0.8
-stagger_deg = 40.0
-dof = "coupled"
-
-[blade]
-mu = 60.0
-r_alpha = 0.6
-omega_h = 0.6
-omega_alpha = 1.0
-
+const std::string kRaceCase = "title = \"race\"\n" + small_row(16) + R"(
 [rootlocus]
 k_min = 0.2
 k_max = 3.0
 k_points = 400
 )";
 
-const char* kCsvCase = R"(title = "csv"
-[row]
-blades = 4
-gap_chord = 0.8
-stagger_deg = 40.0
-dof = "coupled"
-
-[blade]
-mu = 60.0
-r_alpha = 0.6
-omega_h = 0.6
-omega_alpha = 1.0
-
+const std::string kCsvCase = "title = \"csv\"\n" + small_row(4) + R"(
 [mistuning]
 kind = "explicit"
 file = "../tables/blades.csv"
@@ -189,6 +151,30 @@ TEST(CliHarden, FailedRunCreatesNoFolder) {
     expect_refused(r, 2, cases[i].names, cases[i].args[1]);
     EXPECT_EQ(snapshot(root), before) << cases[i].args[1];
   }
+  // An interrupted run (SIGTERM while it computes): exit 130, no parent folder, no partial.
+  write_file(root + "/race.toml", kRaceCase);
+  const std::string cmd = "cd " + quoted(root) + " && " + quoted(BLADEROW_CLI_PATH) +
+                          " run race.toml -o a/b/c -q 2>run.err & p=$!; "
+                          "until { set -- " +
+                          quoted(root) +
+                          "/.c.partial-*; [ -e \"$1\" ]; } || "
+                          "! kill -0 $p 2>/dev/null; do :; done; kill -TERM $p; wait $p; "
+                          "echo $? > " +
+                          quoted(root + "/run.status");
+  bool signalled = false;
+  for (int attempt = 0; attempt < 3 && !signalled; ++attempt) {  // retry: ended before the signal
+    for (const char* f : {"/a", "/run.status", "/run.err"}) fs::remove_all(root + f);
+    const auto before = snapshot(root);
+    ASSERT_EQ(shell("sh -c " + quoted(cmd)), 0);
+    if (slurp(root + "/run.status") == "0\n") continue;
+    EXPECT_EQ(slurp(root + "/run.status"), "130\n") << slurp(root + "/run.err");
+    EXPECT_NE(slurp(root + "/run.err").find("interrupted; nothing written"), std::string::npos);
+    fs::remove(root + "/run.status");
+    fs::remove(root + "/run.err");
+    EXPECT_EQ(snapshot(root), before);
+    signalled = true;
+  }
+  EXPECT_TRUE(signalled) << "the run always ended before SIGTERM reached it";
   // A successful run makes the missing parents, and only at the end.
   const Result ok = run_cli({"run", root + "/case.toml", "-o", root + "/p/q/r", "-q"});
   EXPECT_EQ(ok.status, 0) << ok.err;

@@ -1,0 +1,60 @@
+#pragma once
+// Rows and specs of the statistics tests: NASA Rotor 12 blades (examples/rotor12/fig13.toml:
+// mu 258.5, r_alpha 0.5774, x_alpha 0, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg
+// from the axial direction) on fewer blades, and the dense references' direct tables.
+#include <cmath>
+
+#include "bladerow/bladerow.hpp"
+#include "bladerow/statistics/study.hpp"
+
+namespace bladerow::stats_test {
+
+inline CascadeGeometry rotor12_geometry() {
+  CascadeGeometry g;
+  g.gap_chord = 0.534;
+  g.stagger = 55.6 * 3.14159265358979323846 / 180.0;
+  return g;
+}
+
+inline BladeProperties rotor12_blade(double zeta = 0.0) {
+  BladeProperties b;
+  b.mu = 258.5;
+  b.r_alpha = 0.5774;
+  b.x_alpha = 0.0;
+  b.a = 0.0;
+  b.omega_h = 0.357;
+  b.omega_alpha = 1.0;
+  b.zeta_h = zeta;
+  b.zeta_alpha = zeta;
+  return b;
+}
+
+inline AeroTable direct_table(int n, double k) {
+  AeroTable t;
+  t.elastic_axis = 0.0;
+  t.per_r = cascade_coefficients_all(rotor12_geometry(), k, n, 0.0);
+  return t;
+}
+
+/// sigma on omega_alpha (relative, normal): the simplest study of issue 14.
+inline RandomModel omega_alpha_model(Distribution d = Distribution::Normal) {
+  RandomModel m;
+  PropertyModel p;
+  p.field = BladeField::OmegaAlpha;
+  p.distribution = d;
+  m.properties.push_back(p);
+  return m;
+}
+
+inline StudySpec rotor12_spec(int n, DofModel dof, double zeta) {
+  StudySpec s;
+  s.tuned = make_tuned_row(n, rotor12_blade(zeta), dof);
+  s.aero = AeroSource::whitehead(rotor12_geometry());
+  s.model = omega_alpha_model();
+  s.levels = {0.0, 0.01};
+  s.samples = 3;
+  s.seed = 2026;
+  return s;
+}
+
+}  // namespace bladerow::stats_test
