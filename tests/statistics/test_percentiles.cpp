@@ -43,10 +43,10 @@ TEST(Percentiles, RanksFollowTheBinomialTails) {
     EXPECT_GT(binomial_cdf_direct(n, p, e.lower_rank), 0.05 - 1e-12);
     EXPECT_GE(binomial_cdf_direct(n, p, e.upper_rank - 1), 0.95 - 1e-12);
     EXPECT_LT(binomial_cdf_direct(n, p, e.upper_rank - 2), 0.95 + 1e-12);
-    EXPECT_NEAR(e.coverage,
-                binomial_cdf_direct(n, p, e.upper_rank - 1) -
-                    binomial_cdf_direct(n, p, e.lower_rank - 1),
-                1e-10);
+    EXPECT_NEAR(
+        e.coverage,
+        binomial_cdf_direct(n, p, e.upper_rank - 1) - binomial_cdf_direct(n, p, e.lower_rank - 1),
+        1e-10);
     EXPECT_GE(e.coverage, 0.9);
     EXPECT_EQ(e.lower, e.lower_rank - 1.0);
     EXPECT_EQ(e.upper, e.upper_rank - 1.0);
@@ -88,8 +88,9 @@ TEST(Percentiles, SummarizeGroupsAndMoments) {
     r.level = 0.01;
     r.sample = i;
     r.quantity = Quantity::FlutterSpeed;
-    r.value = i < 8 ? 1.0 + i : (i == 8 ? std::numeric_limits<double>::infinity()
-                                        : std::numeric_limits<double>::quiet_NaN());
+    r.value = i < 8 ? 1.0 + i
+                    : (i == 8 ? std::numeric_limits<double>::infinity()
+                              : std::numeric_limits<double>::quiet_NaN());
     records.push_back(r);
     r.quantity = Quantity::Amplification;
     r.R = 3;

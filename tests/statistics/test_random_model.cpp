@@ -54,8 +54,8 @@ void expect_model_moments(Distribution d, double truncation) {
 TEST(RandomModel, MeansAndVariancesWithinThreeStandardErrors) {
   expect_model_moments(Distribution::Normal, 3.0);
   expect_model_moments(Distribution::Uniform, 3.0);
-  expect_model_moments(Distribution::TruncatedNormal, 2.0);   // normal proposals
-  expect_model_moments(Distribution::TruncatedNormal, 0.5);   // uniform proposals
+  expect_model_moments(Distribution::TruncatedNormal, 2.0);  // normal proposals
+  expect_model_moments(Distribution::TruncatedNormal, 0.5);  // uniform proposals
 }
 
 TEST(RandomModel, BoundsOfUniformAndTruncatedNormal) {

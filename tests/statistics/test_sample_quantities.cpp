@@ -31,16 +31,19 @@ ResponsePeak dense_peak(const BladeRow& row, const AeroTable& table, int R, doub
   o.grid_points = 3001;
   o.refined_candidates = 8;
   o.tolerance = 1e-13;
-  return find_response_peak([&](double w) { return solve_response(sys, {R, 1.0}, w).blades; }, lo,
-                            hi, o);
+  return find_response_peak(
+      [&](double w) {
+        return solve_response(sys, {R, 1.0}, w).blades;
+      },
+      lo, hi, o);
 }
 
 TEST(SampleQuantities, BandPeakEqualsTheDenseEMatrixPeak) {
   const int n = 5;
   const AeroTable table = direct_table(n, 1.2);
-  for (const BandCase& c : {BandCase{DofModel::Coupled, 0.95, 1.05},
-                            BandCase{DofModel::TorsionOnly, 0.95, 1.05},
-                            BandCase{DofModel::BendingOnly, 0.33, 0.38}}) {
+  for (const BandCase& c :
+       {BandCase{DofModel::Coupled, 0.95, 1.05}, BandCase{DofModel::TorsionOnly, 0.95, 1.05},
+        BandCase{DofModel::BendingOnly, 0.33, 0.38}}) {
     RandomModel m = omega_alpha_model();
     if (c.dof == DofModel::BendingOnly) m.properties[0].field = BladeField::OmegaH;
     const BladeRow tuned = make_tuned_row(n, rotor12_blade(0.005), c.dof);
@@ -70,9 +73,8 @@ TEST(SampleQuantities, LeastStableModeEqualsTheDenseEMatrixMode) {
     for (const double k : {0.5, 1.2}) {
       const int n = 7;
       const AeroTable table = direct_table(n, k);
-      const BladeRow row =
-          sample_row(make_tuned_row(n, rotor12_blade(0.001), dof), omega_alpha_model(), 0.02,
-                     sample_seed(21, 4));
+      const BladeRow row = sample_row(make_tuned_row(n, rotor12_blade(0.001), dof),
+                                      omega_alpha_model(), 0.02, sample_seed(21, 4));
       const EigenResult ref = eigen_e_matrix(row, table);
       const double ref_ipr = 1.0 / inverse_participation_ratio(ref.least_stable().blades);
       for (const bool vectors : {true, false}) {

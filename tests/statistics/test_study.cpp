@@ -112,12 +112,17 @@ TEST_F(StudyRun, EverySampleEqualsTheDenseSingleRowSolves) {
       const auto peak = [&](const BladeRow& b) {
         const AeroelasticSystem sys = assemble_system(b, response_table, Formulation::EMatrix);
         return find_response_peak(
-            [&](double w) { return solve_response(sys, {r.R, 1.0}, w).blades; }, 0.95, 1.05, o);
+            [&](double w) {
+              return solve_response(sys, {r.R, 1.0}, w).blades;
+            },
+            0.95, 1.05, o);
       };
       if (tuned_peaks.count(r.R) == 0) tuned_peaks.emplace(r.R, peak(tuned));
       const ResponsePeak m = peak(row), t = tuned_peaks.at(r.R);
       worst_amp = std::max(worst_amp, std::abs(r.value / (m.amplitude / t.amplitude) - 1.0));
-      if (r.level > 0.0) EXPECT_EQ(r.blade, m.blade);  // a tuned row's blades tie
+      if (r.level > 0.0) {
+        EXPECT_EQ(r.blade, m.blade);  // (a tuned row's blades tie)
+      }
       EXPECT_NEAR(r.omega_ratio, m.omega_ratio, 1e-5);
     } else if (r.quantity == Quantity::MuBar || r.quantity == Quantity::Localisation) {
       const EigenResult e = eigen_e_matrix(row, modes_table);
@@ -161,8 +166,7 @@ TEST_F(StudyRun, TwoThreadsGiveTheSameRecordsBitForBit) {
 TEST_F(StudyRun, ASampleRunAloneEqualsItsStudyRecords) {
   const PreparedStudy st = prepare_study(full_spec());
   const std::vector<SampleRecord> alone = run_sample(st, 0.01, 2);
-  const std::vector<SampleRecord> in_study(one_->records.begin() + 25,
-                                           one_->records.begin() + 30);
+  const std::vector<SampleRecord> in_study(one_->records.begin() + 25, one_->records.begin() + 30);
   expect_identical(alone, in_study);
 }
 

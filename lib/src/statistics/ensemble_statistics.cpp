@@ -78,8 +78,8 @@ std::vector<QuantityStatistics> summarize(const std::vector<SampleRecord>& recor
   std::vector<std::vector<double>> values;
   for (const SampleRecord& r : records) {
     std::size_t g = 0;
-    while (g < out.size() && !(out[g].level == r.level && out[g].quantity == r.quantity &&
-                               out[g].R == r.R)) {
+    while (g < out.size() &&
+           !(out[g].level == r.level && out[g].quantity == r.quantity && out[g].R == r.R)) {
       ++g;
     }
     if (g == out.size()) {

@@ -95,8 +95,7 @@ void RandomModel::validate() const {
   }
   for (std::size_t p = 0; p < properties.size(); ++p) {
     if (properties[p].distribution != Distribution::Normal) {
-      throw std::invalid_argument(property_name(p) +
-                                  "correlated properties must be normal (got " +
+      throw std::invalid_argument(property_name(p) + "correlated properties must be normal (got " +
                                   ToString(properties[p].distribution) + ")");
     }
   }
@@ -108,9 +107,9 @@ void RandomModel::validate() const {
     for (Eigen::Index j = 0; j < n; ++j) {
       const double c = correlation(i, j);
       if (!std::isfinite(c) || c != correlation(j, i) || std::abs(c) > 1.0) {
-        detail::throw_invalid("RandomModel: correlation(" + std::to_string(i) + ", " +
-                                  std::to_string(j) + ") ",
-                              "must be finite, in [-1, 1] and symmetric", c);
+        detail::throw_invalid(
+            "RandomModel: correlation(" + std::to_string(i) + ", " + std::to_string(j) + ") ",
+            "must be finite, in [-1, 1] and symmetric", c);
       }
     }
   }
@@ -169,8 +168,8 @@ BladeRow sample_row(const BladeRow& tuned, const RandomModel& model, double sigm
   try {
     row.validate();
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(std::string("sample_row (sigma = ") +
-                                detail::format_value(sigma) + "): " + e.what());
+    throw std::invalid_argument(std::string("sample_row (sigma = ") + detail::format_value(sigma) +
+                                "): " + e.what());
   }
   return row;
 }

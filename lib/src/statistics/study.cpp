@@ -51,8 +51,8 @@ void validate_spec(const StudySpec& s) {
     for (const int r : s.response->engine_orders) {
       if (r < 0 || r >= s.tuned.size() || !seen.insert(r).second) {
         throw std::invalid_argument("StudySpec: response.engine_orders must be distinct, in [0, " +
-                                    std::to_string(s.tuned.size()) + ") (got " +
-                                    std::to_string(r) + ")");
+                                    std::to_string(s.tuned.size()) + ") (got " + std::to_string(r) +
+                                    ")");
       }
     }
     detail::require(detail::band_error(s.response->band));
@@ -122,8 +122,7 @@ void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<
   guarded_records(out, first, [&] {
     const RowSpectrum sp = row_spectrum(row, st.response_table, r.k, st.spec.backend, true);
     for (std::size_t i = 0; i < r.engine_orders.size(); ++i) {
-      const BandPeak p =
-          band_peak(sp, {r.engine_orders[i], r.wake_amplitude}, r.band, r.peak);
+      const BandPeak p = band_peak(sp, {r.engine_orders[i], r.wake_amplitude}, r.band, r.peak);
       SampleRecord& rec = out[first + i];
       rec.value = p.amplitude / st.tuned_peaks[i].amplitude;
       rec.blade = p.blade;
@@ -186,8 +185,8 @@ std::string ToString(Quantity quantity) {
 }
 
 Quantity QuantityFromString(const std::string& name) {
-  for (const Quantity q : {Quantity::Amplification, Quantity::MuBar, Quantity::Localisation,
-                           Quantity::FlutterSpeed}) {
+  for (const Quantity q :
+       {Quantity::Amplification, Quantity::MuBar, Quantity::Localisation, Quantity::FlutterSpeed}) {
     if (name == ToString(q)) return q;
   }
   throw std::invalid_argument(
@@ -204,8 +203,7 @@ PreparedStudy prepare_study(const StudySpec& spec) {
   const double axis = s.tuned.blades.front().a;
   if (s.response) {
     st.response_table = s.aero.table(n, axis, s.response->k);
-    const RowSpectrum sp =
-        row_spectrum(s.tuned, st.response_table, s.response->k, s.backend, true);
+    const RowSpectrum sp = row_spectrum(s.tuned, st.response_table, s.response->k, s.backend, true);
     for (const int R : s.response->engine_orders) {
       st.tuned_peaks.push_back(
           band_peak(sp, {R, s.response->wake_amplitude}, s.response->band, s.response->peak));
@@ -273,10 +271,10 @@ StudyResult run_study(const StudySpec& spec, const StudyOptions& options) {
   const std::size_t levels = spec.levels.size();
   const std::size_t per_level = static_cast<std::size_t>(spec.samples);
   const std::size_t total = levels * per_level;
-  int threads = options.threads > 0 ? options.threads
-                                    : static_cast<int>(std::thread::hardware_concurrency());
-  threads = static_cast<int>(std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)),
-                                                     1, total));
+  int threads =
+      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = static_cast<int>(
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, total));
   std::vector<std::vector<SampleRecord>> slots(total);
   std::vector<std::vector<SampleBlade>> blade_slots(spec.keep_blades ? total : 0);
   std::atomic<std::size_t> next{0};
@@ -296,8 +294,7 @@ StudyResult run_study(const StudySpec& spec, const StudyOptions& options) {
         p.total = total;
         p.level_index = level_index;
         p.sample = sample;
-        p.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         options.on_sample(p);
       }
     }
@@ -315,10 +312,8 @@ StudyResult run_study(const StudySpec& spec, const StudyOptions& options) {
   result.threads = threads;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::size_t failed = 0;
-  for (const SampleRecord& r : result.records) failed += r.status == Status::Converged ||
-                                                         r.status == Status::Uncertified
-                                                             ? 0
-                                                             : 1;
+  for (const SampleRecord& r : result.records)
+    failed += r.status == Status::Converged || r.status == Status::Uncertified ? 0 : 1;
   result.message = std::to_string(total) + " samples (" + std::to_string(levels) + " levels x " +
                    std::to_string(per_level) + ") on " + std::to_string(threads) + " threads, " +
                    std::to_string(failed) + " failed records";

@@ -40,11 +40,11 @@ PercentileEstimate percentile_estimate(std::vector<double> values, double probab
 struct QuantityStatistics {
   double level = 0.0;
   Quantity quantity = Quantity::Amplification;
-  int R = -1;          ///< engine order (amplification), else -1
-  double k = 0.0;      ///< the quantity's fixed k; NaN for flutter_speed (k_F varies)
-  int samples = 0;     ///< records
-  int failed = 0;      ///< NaN values
-  int finite = 0;      ///< finite values (the moments are over these)
+  int R = -1;       ///< engine order (amplification), else -1
+  double k = 0.0;   ///< the quantity's fixed k; NaN for flutter_speed (k_F varies)
+  int samples = 0;  ///< records
+  int failed = 0;   ///< NaN values
+  int finite = 0;   ///< finite values (the moments are over these)
   double mean = 0.0, std_dev = 0.0, min = 0.0, max = 0.0;  ///< std_dev with n - 1
   std::vector<PercentileEstimate> percentiles;             ///< one per requested probability
 };

@@ -30,17 +30,17 @@ std::string ToString(Quantity quantity);
 Quantity QuantityFromString(const std::string& name);
 
 struct SampleRecord {
-  double level = 0.0;       ///< sigma of the study level
-  int sample = 0;           ///< i = 0 .. samples - 1
-  std::uint64_t seed = 0;   ///< sample_seed(study seed, i) (counter_random.hpp)
+  double level = 0.0;      ///< sigma of the study level
+  int sample = 0;          ///< i = 0 .. samples - 1
+  std::uint64_t seed = 0;  ///< sample_seed(study seed, i) (counter_random.hpp)
   Quantity quantity = Quantity::Amplification;
-  int R = -1;               ///< engine order; -1 (nan) where it does not apply
-  double k = 0.0;           ///< reduced frequency; NaN where it does not apply
-  double value = 0.0;       ///< see above; NaN for a failed sample
-  int blade = -1;           ///< -1 (nan) where it does not apply
-  double omega_ratio = 0.0; ///< NaN where it does not apply
+  int R = -1;                ///< engine order; -1 (nan) where it does not apply
+  double k = 0.0;            ///< reduced frequency; NaN where it does not apply
+  double value = 0.0;        ///< see above; NaN for a failed sample
+  int blade = -1;            ///< -1 (nan) where it does not apply
+  double omega_ratio = 0.0;  ///< NaN where it does not apply
   Status status = Status::Converged;
-  std::string message;      ///< empty when converged
+  std::string message;  ///< empty when converged
 };
 
 /// The exact blades a sample used (issue 14's sample_blades.csv, keep_blades = true):

@@ -35,9 +35,9 @@ namespace bladerow {
 
 /// [response]: the amplification per engine order at one k over one band.
 struct StudyResponse {
-  double k = 1.0;                          ///< > 0
-  std::vector<int> engine_orders;          ///< each in [0, N), at least one, no repeats
-  FrequencyBand band;                      ///< omega/omega0 band (uniform grid points)
+  double k = 1.0;                            ///< > 0
+  std::vector<int> engine_orders;            ///< each in [0, N), at least one, no repeats
+  FrequencyBand band;                        ///< omega/omega0 band (uniform grid points)
   std::complex<double> wake_amplitude{1.0};  ///< w/V (cancels in the amplification)
   BandPeakOptions peak;
 };
@@ -61,7 +61,7 @@ struct StudySpec {
   std::vector<double> levels;  ///< sigma values, each finite and >= 0, at least one
   int samples = 1;             ///< >= 1
   std::uint64_t seed = 0;
-  bool keep_blades = false;    ///< StudyResult::blades
+  bool keep_blades = false;  ///< StudyResult::blades
   std::optional<StudyResponse> response;
   std::optional<StudyModes> modes;
   std::optional<StudyFlutter> flutter;
@@ -76,7 +76,7 @@ struct SampleProgress {
   std::size_t total = 0;  ///< levels x samples
   int level_index = 0;
   int sample = 0;
-  double seconds = 0.0;   ///< wall time since the study started
+  double seconds = 0.0;  ///< wall time since the study started
 };
 
 struct StudyOptions {
@@ -88,10 +88,10 @@ struct StudyOptions {
 /// row's peaks (the amplification's denominators), the flutter tables' source.
 struct PreparedStudy {
   StudySpec spec;
-  AeroTable response_table;             ///< at response->k
-  AeroTable modes_table;                ///< at modes->k
-  std::vector<BandPeak> tuned_peaks;    ///< one per response->engine_orders entry
-  AeroTableFn flutter_tables;           ///< thread-safe k -> table (flutter only)
+  AeroTable response_table;           ///< at response->k
+  AeroTable modes_table;              ///< at modes->k
+  std::vector<BandPeak> tuned_peaks;  ///< one per response->engine_orders entry
+  AeroTableFn flutter_tables;         ///< thread-safe k -> table (flutter only)
 };
 
 struct StudyResult : Summary {
