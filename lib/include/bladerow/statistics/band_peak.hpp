@@ -17,7 +17,9 @@
 //     tolerance * omega; the largest result (never below the grid maximum) is the peak. With a
 //     grid point at every resonance the grid values are close to the local peak heights, so the
 //     global peak is among the candidates unless more than refined_candidates peaks are within
-//     a few per cent of each other.
+//     a few per cent of each other. Near a peak of half-width w the amplitude falls by
+//     ~delta^2 / (2 w^2) at a distance delta, so the default tolerance 1e-10 costs ~5e-13 of the
+//     amplitude for Rotor 12's undamped peaks (w ~ 1e-4); set it lower for narrower ones.
 //  4. Check: the amplitude at the peak is recomputed by a dense LU of (H - gamma I)
 //     (solve_response) and that value is returned; modal_difference is the relative difference
 //     to the modal value (a large one flags ill-conditioned eigenvectors).
@@ -33,7 +35,7 @@ namespace bladerow {
 struct BandPeakOptions {
   bool refine_resonances = true;  ///< step 2's points around the resonances
   int refined_candidates = 8;     ///< step 3; >= 0 (0: every local maximum)
-  double tolerance = 1e-12;       ///< golden-section bracket, relative to omega, > 0
+  double tolerance = 1e-10;       ///< golden-section bracket, relative to omega, > 0 (see 3.)
 
   /// Throws std::invalid_argument naming the field.
   void validate() const;

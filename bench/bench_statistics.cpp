@@ -1,0 +1,121 @@
+// Monte Carlo mistuning studies (statistics/study.hpp), issue 14's benchmark rows:
+//  * forced response: N = 56 coupled Rotor-12 row (examples/rotor12/fig13.toml: mu 258.5,
+//    r_alpha 0.5774, x_alpha 0, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg), every
+//    blade mistuned (sigma = 1 % on omega_alpha, normal, relative), engine order 11, k = 1.2,
+//    true peaks over omega/omega0 in [0.95, 1.05] (201 uniform points + 5 around every
+//    resonance, 8 golden sections);
+//  * least stable mu_bar and 1/IPR at k = 0.5, same row.
+// BM_*Sample: one sample (run_sample) on this thread, per backend (0 lapack, 1 eigen).
+// BM_*Study: run_study of 24 samples on `threads` threads (0 lapack, 1 eigen); the counters are
+// the wall time per sample and its extrapolation to 10^4 samples.
+//   build-stats/bench/bench_statistics --benchmark_counters_tabular=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "bladerow/bladerow.hpp"
+#include "bladerow/statistics/study.hpp"
+
+namespace {
+
+using namespace bladerow;
+
+constexpr int kBlades = 56;
+constexpr int kStudySamples = 24;
+
+StudySpec rotor12_spec(SpectrumBackend backend, bool response) {
+  BladeProperties b;
+  b.mu = 258.5;
+  b.r_alpha = 0.5774;
+  b.x_alpha = 0.0;
+  b.a = 0.0;
+  b.omega_h = 0.357;
+  b.omega_alpha = 1.0;
+  CascadeGeometry g;
+  g.gap_chord = 0.534;
+  g.stagger = 55.6 * 3.14159265358979323846 / 180.0;
+  StudySpec s;
+  s.tuned = make_tuned_row(kBlades, b, DofModel::Coupled);
+  s.aero = AeroSource::whitehead(g);
+  PropertyModel p;
+  p.field = BladeField::OmegaAlpha;
+  s.model.properties.push_back(p);
+  s.levels = {0.01};
+  s.samples = kStudySamples;
+  s.seed = 14;
+  s.backend = backend;
+  if (response) {
+    s.response = StudyResponse{};
+    s.response->k = 1.2;
+    s.response->engine_orders = {11};
+    s.response->band = FrequencyBand{0.95, 1.05, 201};
+  } else {
+    s.modes = StudyModes{0.5};
+  }
+  return s;
+}
+
+SpectrumBackend backend_of(const benchmark::State& state) {
+  return state.range(0) == 0 ? SpectrumBackend::Lapack : SpectrumBackend::Eigen;
+}
+
+void sample_bench(benchmark::State& state, bool response) {
+  const PreparedStudy st = prepare_study(rotor12_spec(backend_of(state), response));
+  int i = 0;
+  for (auto _ : state) {
+    std::vector<SampleRecord> r = run_sample(st, 0.01, i++ % kStudySamples);
+    benchmark::DoNotOptimize(r);
+  }
+  state.SetLabel(ToString(backend_of(state)));
+}
+
+void BM_ResponseSample(benchmark::State& state) {
+  sample_bench(state, true);
+}
+void BM_LeastStableSample(benchmark::State& state) {
+  sample_bench(state, false);
+}
+
+void study_bench(benchmark::State& state, bool response) {
+  const StudySpec spec = rotor12_spec(backend_of(state), response);
+  StudyOptions o;
+  o.threads = static_cast<int>(state.range(1));
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const StudyResult r = run_study(spec, o);
+    if (r.status != Status::Converged) state.SkipWithError(r.message.c_str());
+    seconds += r.seconds;  // the samples only (prepare_study's tables and tuned peak excluded)
+  }
+  const double per_sample = seconds / static_cast<double>(state.iterations()) / kStudySamples;
+  state.counters["per_sample_ms"] = 1e3 * per_sample;
+  state.counters["1e4_samples_s"] = 1e4 * per_sample;
+  state.SetLabel(ToString(backend_of(state)) + ", " + std::to_string(o.threads) + " threads");
+}
+
+void BM_ResponseStudy(benchmark::State& state) {
+  study_bench(state, true);
+}
+void BM_LeastStableStudy(benchmark::State& state) {
+  study_bench(state, false);
+}
+
+}  // namespace
+
+BENCHMARK(BM_ResponseSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeastStableSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResponseStudy)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK(BM_LeastStableStudy)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+
+BENCHMARK_MAIN();
