@@ -199,6 +199,31 @@ TEST(Study, ProgressKeptBladesAndStatistics) {
   EXPECT_GT(st[2].std_dev, 0.0);
 }
 
+TEST(Study, AFailedSampleIsItsRecordsStatus) {
+  // sigma = 3 on omega_alpha: most samples hold a blade with omega_alpha <= 0.
+  StudySpec s = rotor12_spec(kBlades, DofModel::TorsionOnly, 0.0);
+  s.modes = StudyModes{1.0};
+  s.levels = {0.0, 3.0};
+  s.samples = 4;
+  const StudyResult r = run_study(s);
+  ASSERT_EQ(r.status, Status::Converged) << r.message;
+  ASSERT_EQ(r.records.size(), 16u);
+  int failed = 0;
+  for (const SampleRecord& rec : r.records) {
+    if (rec.level == 0.0) {
+      EXPECT_EQ(rec.status, Status::Converged);
+    } else if (rec.status != Status::Converged) {
+      ++failed;
+      EXPECT_EQ(rec.status, Status::InvalidInput);
+      EXPECT_TRUE(std::isnan(rec.value));
+      EXPECT_NE(rec.message.find("omega_alpha"), std::string::npos) << rec.message;
+    }
+  }
+  EXPECT_GT(failed, 0);
+  const std::vector<QuantityStatistics> st = summarize(r.records);
+  EXPECT_EQ(st[2].failed, failed / 2);
+}
+
 TEST(Study, InvalidSpecsAreAStatusNotAThrow) {
   StudySpec s = rotor12_spec(kBlades, DofModel::Coupled, 0.0);
   const auto message = [](const StudySpec& spec) {

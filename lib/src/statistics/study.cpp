@@ -92,34 +92,50 @@ SampleRecord base_record(double level, int sample, std::uint64_t seed, Quantity 
   return r;
 }
 
-/// Runs body under the façade's exception table; on failure every record of `out` from
-/// `first` on gets the status and message (their values stay NaN).
+/// Runs body under the façade's exception table; on failure the records out[first, last) get
+/// the status and message, and NaN values.
 template <class Body>
-void guarded_records(std::vector<SampleRecord>& out, std::size_t first, Body&& body) {
+void guarded_records(std::vector<SampleRecord>& out, std::size_t first, std::size_t last,
+                     Body&& body) {
   Summary s;
   detail::guarded(s, [&] {
     body();
     s.status = Status::Converged;
   });
   if (s.status == Status::Converged) return;
-  for (std::size_t i = first; i < out.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     out[i].value = kNaN;
     out[i].status = s.status;
     out[i].message = s.message;
   }
 }
 
-void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<SampleRecord>& out,
-                      double level, int sample, std::uint64_t seed) {
-  const StudyResponse& r = *st.spec.response;
-  const std::size_t first = out.size();
-  for (const int R : r.engine_orders) {
-    SampleRecord rec = base_record(level, sample, seed, Quantity::Amplification);
-    rec.R = R;
-    rec.k = r.k;
-    out.push_back(rec);
+/// Every record of one sample, values NaN, in the order of study.hpp.
+std::vector<SampleRecord> blank_records(const StudySpec& spec, double level, int sample,
+                                        std::uint64_t seed) {
+  std::vector<SampleRecord> out;
+  if (spec.response) {
+    for (const int R : spec.response->engine_orders) {
+      out.push_back(base_record(level, sample, seed, Quantity::Amplification));
+      out.back().R = R;
+      out.back().k = spec.response->k;
+    }
   }
-  guarded_records(out, first, [&] {
+  if (spec.modes) {
+    for (const Quantity q : {Quantity::MuBar, Quantity::Localisation}) {
+      out.push_back(base_record(level, sample, seed, q));
+      out.back().k = spec.modes->k;
+    }
+  }
+  if (spec.flutter) out.push_back(base_record(level, sample, seed, Quantity::FlutterSpeed));
+  return out;
+}
+
+/// Fills out[first ..] (one record per engine order).
+void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<SampleRecord>& out,
+                      std::size_t first) {
+  const StudyResponse& r = *st.spec.response;
+  guarded_records(out, first, first + r.engine_orders.size(), [&] {
     const RowSpectrum sp = row_spectrum(row, st.response_table, r.k, st.spec.backend, true);
     for (std::size_t i = 0; i < r.engine_orders.size(); ++i) {
       const BandPeak p = band_peak(sp, {r.engine_orders[i], r.wake_amplitude}, r.band, r.peak);
@@ -131,27 +147,20 @@ void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<
   });
 }
 
+/// Fills out[first] (mu_bar) and out[first + 1] (localisation).
 void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<SampleRecord>& out,
-                   double level, int sample, std::uint64_t seed) {
-  const double k = st.spec.modes->k;
-  const std::size_t first = out.size();
-  for (const Quantity q : {Quantity::MuBar, Quantity::Localisation}) {
-    SampleRecord rec = base_record(level, sample, seed, q);
-    rec.k = k;
-    out.push_back(rec);
-  }
-  guarded_records(out, first, [&] {
-    const RowSpectrum sp = row_spectrum(row, st.modes_table, k, st.spec.backend, false);
+                   std::size_t first) {
+  guarded_records(out, first, first + 2, [&] {
+    const RowSpectrum sp =
+        row_spectrum(row, st.modes_table, st.spec.modes->k, st.spec.backend, false);
     const LeastStableMode m = least_stable_mode(sp);
     out[first].value = m.frequency.mu_bar;
     out[first + 1].value = m.inverse_ipr;
   });
 }
 
-void flutter_records(const PreparedStudy& st, const BladeRow& row, std::vector<SampleRecord>& out,
-                     double level, int sample, std::uint64_t seed) {
-  out.push_back(base_record(level, sample, seed, Quantity::FlutterSpeed));
-  SampleRecord& rec = out.back();
+/// Fills rec (the façade does not throw: its status is the record's).
+void flutter_record(const PreparedStudy& st, const BladeRow& row, SampleRecord& rec) {
   Problem p(row, AeroSource::tables(st.flutter_tables, "study tables"));
   p.k_range = st.spec.flutter->range;
   const FlutterResult f = solve_flutter(p, st.spec.flutter->options);
@@ -217,46 +226,32 @@ PreparedStudy prepare_study(const StudySpec& spec) {
 std::vector<SampleRecord> run_sample(const PreparedStudy& st, double level, int sample,
                                      std::vector<SampleBlade>* blades) {
   const std::uint64_t seed = sample_seed(st.spec.seed, static_cast<std::uint64_t>(sample));
-  std::vector<SampleRecord> out;
-  BladeRow row;
-  {
-    // The row itself: a sampled blade outside its admissible range fails every quantity.
-    std::vector<SampleRecord> all;
-    if (st.spec.response) {
-      for (const int R : st.spec.response->engine_orders) {
-        all.push_back(base_record(level, sample, seed, Quantity::Amplification));
-        all.back().R = R;
-        all.back().k = st.spec.response->k;
-      }
-    }
-    if (st.spec.modes) {
-      for (const Quantity q : {Quantity::MuBar, Quantity::Localisation}) {
-        all.push_back(base_record(level, sample, seed, q));
-        all.back().k = st.spec.modes->k;
-      }
-    }
-    if (st.spec.flutter) all.push_back(base_record(level, sample, seed, Quantity::FlutterSpeed));
-    bool ok = false;
-    guarded_records(all, 0, [&] {
-      row = sample_row(st.spec.tuned, st.spec.model, level, seed);
-      ok = true;
-    });
-    if (!ok) return all;
-  }
+  std::vector<SampleRecord> out = blank_records(st.spec, level, sample, seed);
+  // The row itself: a sampled blade outside its admissible range fails every quantity.
+  std::optional<BladeRow> row;
+  guarded_records(out, 0, out.size(),
+                  [&] { row.emplace(sample_row(st.spec.tuned, st.spec.model, level, seed)); });
+  if (!row) return out;
   if (blades) {
-    for (int s = 0; s < row.size(); ++s) {
-      blades->push_back({level, sample, s, row.blades[static_cast<std::size_t>(s)]});
+    for (int s = 0; s < row->size(); ++s) {
+      blades->push_back({level, sample, s, row->blades[static_cast<std::size_t>(s)]});
     }
   }
-  if (st.spec.response) response_records(st, row, out, level, sample, seed);
-  if (st.spec.modes) modes_records(st, row, out, level, sample, seed);
-  if (st.spec.flutter) flutter_records(st, row, out, level, sample, seed);
+  std::size_t next = 0;
+  if (st.spec.response) {
+    response_records(st, *row, out, next);
+    next += st.spec.response->engine_orders.size();
+  }
+  if (st.spec.modes) {
+    modes_records(st, *row, out, next);
+    next += 2;
+  }
+  if (st.spec.flutter) flutter_record(st, *row, out[next]);
   return out;
 }
 
 StudyResult run_study(const StudySpec& spec, const StudyOptions& options) {
   StudyResult result;
-  result.message = "";
   std::optional<PreparedStudy> st;
   detail::guarded(result, [&] {
     if (options.threads < 0) {

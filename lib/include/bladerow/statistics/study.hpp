@@ -81,7 +81,9 @@ struct SampleProgress {
 
 struct StudyOptions {
   int threads = 0;  ///< >= 0; 0: std::thread::hardware_concurrency() (at least 1)
-  std::function<void(const SampleProgress&)> on_sample;  ///< optional
+  /// Optional; runs on a worker thread under the study's progress lock, so keep it short. It
+  /// must not throw (an exception there ends the program, as from any std::thread).
+  std::function<void(const SampleProgress&)> on_sample;
 };
 
 /// Everything the samples share, computed once (main thread): the fixed-k tables, the tuned
