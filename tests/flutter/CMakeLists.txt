@@ -7,4 +7,5 @@ bladerow_add_test(test_flutter
   test_flutter_status.cpp
   test_solvers_agree.cpp
   test_rotor12_flutter.cpp
-  test_spectral_model.cpp)
+  test_spectral_model.cpp
+  test_secular_search.cpp)

@@ -13,7 +13,7 @@
 //  DensePhysical  DensePhysical    Dense (zgeev)        Dense, head           Dense
 //  Tuned          Tuned            Tuned                Tuned                 Tuned
 //  Periodic       Periodic         periodic blocks      periodic blocks       -
-//  Woodbury       -                Woodbury (secular)   Woodbury, head        Woodbury
+//  Woodbury       Secular          Woodbury (secular)   Woodbury, head        Woodbury
 //  Krylov         LeastStable      -                    Krylov (shift-invert  Krylov (GMRES + KLU)
 //                 (Arnoldi subset)                      Arnoldi)
 //  Schur          -                -                    -                     Schur
@@ -24,7 +24,8 @@
 // Automatic for modes: Tuned for a tuned row, Periodic when the row has a period P < N, else
 // choose_solver's rule (fast/solver_choice.hpp: Woodbury for few mistuned blades, Dense, or
 // Krylov for least stable modes of N d > 400). Automatic for the flutter search: the
-// EigenBackend::Automatic rule (tuned, periodic, dense-physical up to N d = 512, least-stable).
+// EigenBackend::Automatic rule (tuned, periodic, dense-physical up to N d = 512, secular for a
+// few mistuned blades, least-stable).
 // A forced method that does not fit the row (Tuned for a mistuned row, Periodic without a
 // period, Woodbury for mistuned elastic axes) gives Status::InvalidInput with the layer's reason.
 #include <optional>

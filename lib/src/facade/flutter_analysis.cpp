@@ -18,6 +18,11 @@ std::string automatic_reason(const BladeRow& row, const std::string& path) {
   }
   const std::string size = "N d = " + std::to_string(unknowns);
   if (path == "dense-physical") return "automatic: no period below N, " + size + " <= 512";
+  if (path == "secular") {
+    return "automatic: no period below N, " + size + " > 512, " +
+           std::to_string(detail::mistuned_blade_count(row)) +
+           " mistuned blade(s) (every eigenvalue by the secular equation)";
+  }
   return "automatic: no period below N, " + size + " > 512 (a least-stable subset)";
 }
 

@@ -50,6 +50,21 @@ const AeroTable& AeroCache::table(double k) {
   return tables_.emplace(k, std::move(table)).first->second;
 }
 
+AeroTable AeroCache::evaluate(double k) {
+  detail::require_positive("AeroCache::evaluate: ", "k", k);
+  const auto found = tables_.find(k);
+  if (found != tables_.end()) {
+    ++hits_;
+    return found->second;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  AeroTable table = source_(k);
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ++evaluations_;
+  table.validate();
+  return table;
+}
+
 void AeroCache::clear() {
   tables_.clear();
   evaluations_ = 0;

@@ -55,13 +55,17 @@ std::optional<BranchSample> continue_locally(const SpectralModel& model, const E
 
 /// The branch at trial k, followed by continuity from the bracket [p, q] (k between them):
 /// predicted eigenvalue = linear interpolation of the ends, reference mode = the nearer end's.
+/// `table` receives the trial k's table (kept by the caller for the crossing's mode).
 BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
                     double k, const BranchSample& p, const BranchSample& q, double separation,
-                    int expected_modes, SolveCounters& counters, bool& ambiguous) {
+                    int expected_modes, SolveCounters& counters, bool& ambiguous,
+                    AeroTable& table) {
   const double t = (k - p.k) / (q.k - p.k);
   const cd predicted = p.gamma + t * (q.gamma - p.gamma);
   const BranchSample& nearer = std::abs(k - p.k) <= std::abs(k - q.k) ? p : q;
-  const Eigen::MatrixXcd h = model.group_matrix(p.group, aero.table(k));
+  // A trial k is visited once: its table is not kept in the cache (aero_cache.hpp).
+  table = aero.evaluate(k);
+  const Eigen::MatrixXcd h = model.group_matrix(p.group, table);
   if (h.size() > 0) {
     std::optional<BranchSample> local =
         continue_locally(model, h, k, p.group, predicted, nearer.vector, separation);
@@ -71,7 +75,7 @@ BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocus
       return std::move(*local);
     }
   } else if (std::optional<ModeSet> near = model.solve_near(
-                 p.group, k, aero.table(k), predicted + cd(0.0, 0.1 * separation), nearer.vector)) {
+                 p.group, k, table, predicted + cd(0.0, 0.1 * separation), nearer.vector)) {
     // No group matrix (the least-stable subset): the few eigenpairs nearest the prediction,
     // accepted on the same terms as a continuation (an unambiguous match within a quarter of
     // the bracket's separation), else the whole subset is solved below. The shift is a tenth
@@ -85,20 +89,22 @@ BranchSample follow(const SpectralModel& model, AeroCache& aero, const RootLocus
       return sample_of(*near, m.index);
     }
   }
-  ModeSet set = solve_group(model, aero, p.group, k, expected_modes, counters);
+  ModeSet set = solve_group(model, table, p.group, k, expected_modes, counters);
   const SingleMatch m = match_one(predicted, nearer.vector, set, options.tracking);
   ambiguous = m.ambiguous;
   return sample_of(set, m.index);
 }
 
-FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const BranchSample& s) {
+/// `table`: s.k's table when the caller has it (nullptr: from the cache or evaluated).
+FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const BranchSample& s,
+                            const AeroTable* table = nullptr) {
   FlutterCrossing c;
   c.k = s.k;
   c.gamma = s.gamma;
   c.mu_bar = s.frequency.mu_bar;
   c.nu_bar = s.frequency.nu_bar;
   c.speed = c.nu_bar / c.k;  // eq. (13)
-  c.mode = model.mode(s.group, aero.table(s.k), s.gamma, s.vector);
+  c.mode = model.mode(s.group, table ? *table : aero.evaluate(s.k), s.gamma, s.vector);
   return c;
 }
 
@@ -134,6 +140,8 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
   double fa = a.mu_bar(), fb = b.mu_bar(), fc = c.mu_bar();
   double d = b.k - a.k, e = d;
   int iterations = 0, ambiguous = 0;
+  AeroTable last_table;  // the latest trial point's table (not kept in the cache)
+  double last_k = std::numeric_limits<double>::quiet_NaN();
   const double eps = std::numeric_limits<double>::epsilon();
   while (true) {
     if (positive(fb) == positive(fc)) {
@@ -183,7 +191,8 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
     const double k_next = b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol));
     bool was_ambiguous = false;
     BranchSample next = follow(model, aero, options, k_next, b, c, separation, expected_modes,
-                               counters, was_ambiguous);
+                               counters, was_ambiguous, last_table);
+    last_k = k_next;
     ++iterations;
     if (was_ambiguous) ++ambiguous;
     a = std::move(b);
@@ -191,7 +200,9 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
     b = std::move(next);
     fb = b.mu_bar();
   }
-  FlutterCrossing crossing = from_sample(model, aero, b);
+  // The crossing's mode with its k's table: the last trial's when b is that point (the usual
+  // case), else a locus point's (cached) or an earlier trial's (evaluated again).
+  FlutterCrossing crossing = from_sample(model, aero, b, b.k == last_k ? &last_table : nullptr);
   crossing.bracket_lo = bracket_lo;
   crossing.bracket_hi = bracket_hi;
   crossing.iterations = iterations;

@@ -1,11 +1,13 @@
 // The one-group back-ends of spectral_model.hpp: the dense physical eigen-solve and any
 // EigenStrategy's solve function.
 #include <Eigen/Eigenvalues>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "bladerow/fast/least_stable_eigen.hpp"
+#include "bladerow/fast/secular_eigen.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/dof_model.hpp"
@@ -43,6 +45,60 @@ Eigenmode mode_from_blades(cd gamma, const Eigen::VectorXcd& x, int blades) {
   Eigen::VectorXcd stacked(2 * static_cast<Eigen::Index>(blades));  // (h_0, alpha_0, h_1, ...)
   for (int s = 0; s < blades; ++s) stacked.segment(2 * s, 2) = b.row(s).transpose();
   return make_eigenmode(gamma, b, waves_of(stacked, blades, DofModel::Coupled));
+}
+
+/// A ModeSet of whole-row modes: group-local vectors = the N x 2 blade amplitudes (column-major,
+/// unit 2-norm), as StrategyModel's.
+ModeSet modes_to_set(int blades, double k, const EigenResult& result) {
+  const int n = static_cast<int>(result.modes.size());
+  ModeSet set;
+  set.k = k;
+  const Eigen::Index length = 2 * static_cast<Eigen::Index>(blades);
+  set.vectors.resize(length, n);
+  for (int j = 0; j < n; ++j) {
+    const Eigenmode& m = result.modes[static_cast<std::size_t>(j)];
+    set.gamma.push_back(m.gamma);
+    set.frequency.push_back(m.frequency);
+    set.dominant_r.push_back(m.dominant_r);
+    set.vectors.col(j) =
+        Eigen::Map<const Eigen::VectorXcd>(m.blades.data(), length) / m.blades.norm();
+  }
+  return set;
+}
+
+/// The refinement's local solve for whole-row back-ends without a group matrix (least-stable,
+/// secular): kNearCount eigenpairs nearest `shift` by one shift-invert Arnoldi run on the FFT
+/// operator (least_stable_eigen.hpp), its Krylov space started from `start` (N x 2 blade
+/// amplitudes, column-major): a fraction of a whole solve. Empty when the row is too small for
+/// Arnoldi or a shift solve fails (stalls, singular): the caller then solves the whole group.
+constexpr int kNearCount = 6;
+
+std::optional<ModeSet> near_modes(const BladeRow& row, LeastStableOptions near, double k,
+                                  const AeroTable& table, cd shift, const Eigen::VectorXcd& start) {
+  const int d = dofs_per_blade(row.dof);
+  const int unknowns = row.size() * d;
+  if (unknowns < kNearCount + 2 || start.size() != 2 * static_cast<Eigen::Index>(row.size())) {
+    return std::nullopt;
+  }
+  near.count = kNearCount;
+  near.search = kNearCount;
+  near.subspace = 0;
+  near.max_shifts = 1;
+  near.shift = shift;
+  // The operator's order is blade-major over the kept DOFs.
+  const Eigen::Map<const Eigen::MatrixXcd> blades(start.data(), row.size(), 2);
+  near.start.resize(unknowns);
+  for (int s = 0; s < row.size(); ++s) {
+    for (int j = 0; j < d; ++j) near.start(s * d + j) = blades(s, full_dof_index(row.dof, j));
+  }
+  if (!(near.start.norm() > 0.0)) near.start.resize(0);
+  try {
+    const EigenResult result = least_stable_eigen(row, table, near);
+    if (result.modes.empty()) return std::nullopt;
+    return modes_to_set(row.size(), k, result);
+  } catch (const std::runtime_error&) {
+    return std::nullopt;
+  }
 }
 
 class DensePhysicalModel final : public SpectralModel {
@@ -182,42 +238,13 @@ class LeastStableModel final : public SpectralModel {
     }
     const bool all_unstable_inside = result.modes.back().frequency.mu_bar <= 0.0;
     if (!(summary.certified && all_unstable_inside)) ++uncertified_;
-    return to_set(k, result);
+    return modes_to_set(row_.size(), k, result);
   }
 
-  /// kNearCount eigenpairs nearest `shift` (one shift-invert run, started from `start`): a
-  /// local solve of the refinement costs a fraction of a whole subset solve (fewer Ritz values,
-  /// a Krylov space started from the branch's own mode). Not counted as uncertified: the
-  /// refinement accepts such a point only as a continuation of a tracked branch.
   std::optional<ModeSet> solve_near(int group, double k, const AeroTable& table, cd shift,
                                     const Eigen::VectorXcd& start) const override {
     check_group(group, 1, "least-stable");
-    const int d = dofs_per_blade(row_.dof);
-    const int unknowns = row_.size() * d;
-    if (unknowns < kNearCount + 2 || start.size() != 2 * static_cast<Eigen::Index>(row_.size())) {
-      return std::nullopt;
-    }
-    LeastStableOptions near = options_;
-    near.count = kNearCount;
-    near.search = kNearCount;
-    near.max_shifts = 1;
-    near.shift = shift;
-    // The group-local vector is the N x 2 blade matrix, column-major; the operator's order is
-    // blade-major over the kept DOFs.
-    const Eigen::Map<const Eigen::MatrixXcd> blades(start.data(), row_.size(), 2);
-    near.start.resize(unknowns);
-    for (int s = 0; s < row_.size(); ++s) {
-      for (int j = 0; j < d; ++j) near.start(s * d + j) = blades(s, full_dof_index(row_.dof, j));
-    }
-    if (!(near.start.norm() > 0.0)) near.start.resize(0);
-    try {
-      const EigenResult result = least_stable_eigen(row_, table, near);
-      if (result.modes.empty()) return std::nullopt;
-      return to_set(k, result);
-    } catch (const std::runtime_error&) {
-      // A shift solve that stalls or is singular: the caller solves the whole subset instead.
-      return std::nullopt;
-    }
+    return near_modes(row_, options_, k, table, shift, start);
   }
 
   Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
@@ -226,31 +253,55 @@ class LeastStableModel final : public SpectralModel {
   }
 
  private:
-  static constexpr int kNearCount = 6;
-
-  ModeSet to_set(double k, const EigenResult& result) const {
-    const int n = static_cast<int>(result.modes.size());
-    ModeSet set;
-    set.k = k;
-    const Eigen::Index length = 2 * static_cast<Eigen::Index>(row_.size());
-    set.vectors.resize(length, n);
-    for (int j = 0; j < n; ++j) {
-      const Eigenmode& m = result.modes[static_cast<std::size_t>(j)];
-      set.gamma.push_back(m.gamma);
-      set.frequency.push_back(m.frequency);
-      set.dominant_r.push_back(m.dominant_r);
-      set.vectors.col(j) =
-          Eigen::Map<const Eigen::VectorXcd>(m.blades.data(), length) / m.blades.norm();
-    }
-    return set;
-  }
-
   BladeRow row_;
   LeastStableOptions options_;
   mutable int uncertified_ = 0;
 };
 
+/// Every eigenvalue by the secular equation (fast/secular_eigen.hpp): rows with a few mistuned
+/// blades. Complete or an error: the trace check must pass at every k (an incomplete solve
+/// would be an untracked subset). Trial points of the refinement: near_modes.
+class SecularModel final : public SpectralModel {
+ public:
+  explicit SecularModel(const BladeRow& row) : row_(row), d_(dofs_per_blade(row.dof)) {}
+
+  std::string path() const override { return "secular"; }
+  int groups() const override { return 1; }
+  int group_size(int) const override { return row_.size() * d_; }
+
+  ModeSet solve(int group, double k, const AeroTable& table) const override {
+    check_group(group, 1, "secular");
+    SecularEigenSummary summary;
+    const EigenResult result = eigen_secular(row_, table, {}, &summary);
+    if (!summary.complete || static_cast<int>(result.modes.size()) != group_size(0)) {
+      std::ostringstream os;
+      os << "secular eigen-solve incomplete at k = " << k << ": " << summary.BriefReport();
+      throw std::runtime_error(os.str());
+    }
+    return modes_to_set(row_.size(), k, result);
+  }
+
+  std::optional<ModeSet> solve_near(int group, double k, const AeroTable& table, cd shift,
+                                    const Eigen::VectorXcd& start) const override {
+    check_group(group, 1, "secular");
+    return near_modes(row_, LeastStableOptions{}, k, table, shift, start);
+  }
+
+  Eigenmode mode(int group, const AeroTable&, cd gamma, const Eigen::VectorXcd& x) const override {
+    check_group(group, 1, "secular");
+    return mode_from_blades(gamma, x, row_.size());
+  }
+
+ private:
+  BladeRow row_;
+  int d_;
+};
+
 }  // namespace
+
+std::unique_ptr<SpectralModel> make_secular_model(const BladeRow& row) {
+  return std::make_unique<SecularModel>(row);
+}
 
 std::unique_ptr<SpectralModel> make_least_stable_model(const BladeRow& row,
                                                        const LeastStableOptions& options) {

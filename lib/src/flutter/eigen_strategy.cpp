@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "bladerow/fast/least_stable_eigen.hpp"
+#include "bladerow/fast/secular_eigen.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/tuned.hpp"
 #include "flutter/spectral_model.hpp"
@@ -13,7 +14,18 @@ namespace bladerow {
 namespace {
 constexpr EigenBackend kBackends[] = {EigenBackend::DenseEMatrix, EigenBackend::DensePhysical,
                                       EigenBackend::Tuned,        EigenBackend::Periodic,
-                                      EigenBackend::LeastStable,  EigenBackend::Automatic};
+                                      EigenBackend::LeastStable,  EigenBackend::Automatic,
+                                      EigenBackend::Secular};
+
+/// Every eigenvalue by the secular equation; an incomplete solve is an error.
+EigenResult secular_modes(const BladeRow& row, const AeroTable& table) {
+  SecularEigenSummary summary;
+  EigenResult result = eigen_secular(row, table, {}, &summary);
+  if (!summary.complete) {
+    throw std::runtime_error("secular eigen-solve incomplete: " + summary.BriefReport());
+  }
+  return result;
+}
 
 /// Every mode through the block model of `backend`, least stable first.
 EigenResult block_modes(const BladeRow& row, const AeroTable& table, EigenBackend backend) {
@@ -45,6 +57,8 @@ std::string ToString(EigenBackend backend) {
       return "least-stable";
     case EigenBackend::Automatic:
       return "automatic";
+    case EigenBackend::Secular:
+      return "secular";
   }
   throw std::invalid_argument("ToString(EigenBackend): unknown value");
 }
@@ -55,7 +69,7 @@ EigenBackend EigenBackendFromString(const std::string& name) {
   }
   throw std::invalid_argument("EigenBackend: '" + name +
                               "' is not one of dense-e-matrix, dense-physical, tuned, periodic, "
-                              "least-stable, automatic");
+                              "least-stable, automatic, secular");
 }
 
 EigenStrategy make_eigen_strategy(EigenBackend backend) {
@@ -86,6 +100,9 @@ EigenStrategy make_eigen_strategy(EigenBackend backend) {
         return least_stable_eigen(row, table);
       };
       return s;
+    case EigenBackend::Secular:
+      s.solve = secular_modes;
+      return s;
     case EigenBackend::Automatic:
       s.solve = [](const BladeRow& row, const AeroTable& table) {
         if (is_tuned(row)) return eigen_tuned(row, table);
@@ -93,6 +110,7 @@ EigenStrategy make_eigen_strategy(EigenBackend backend) {
           return block_modes(row, table, EigenBackend::Periodic);
         }
         if (row.size() * dofs_per_blade(row.dof) > detail::kDenseEigenLimit) {
+          if (detail::secular_applies(row)) return secular_modes(row, table);
           return least_stable_eigen(row, table);
         }
         return eigen_physical(row, table);

@@ -38,9 +38,8 @@ std::vector<ModeSet> solve_row(const SpectralModel& model, AeroCache& aero, doub
   return sets;
 }
 
-ModeSet solve_group(const SpectralModel& model, AeroCache& aero, int group, double k, int expected,
-                    SolveCounters& counters) {
-  const AeroTable& table = aero.table(k);
+ModeSet solve_group(const SpectralModel& model, const AeroTable& table, int group, double k,
+                    int expected, SolveCounters& counters) {
   const auto start = std::chrono::steady_clock::now();
   ModeSet set = model.solve(group, k, table);
   counters.eigen_seconds += seconds_since(start);

@@ -20,9 +20,9 @@ struct SolveCounters {
 std::vector<ModeSet> solve_row(const SpectralModel& model, AeroCache& aero, double k,
                                const std::vector<int>& expected, SolveCounters& counters);
 
-/// One group at k (the refinement's trial points), with the same checks.
-ModeSet solve_group(const SpectralModel& model, AeroCache& aero, int group, double k, int expected,
-                    SolveCounters& counters);
+/// One group at k with that k's table (the refinement's trial points), with the same checks.
+ModeSet solve_group(const SpectralModel& model, const AeroTable& table, int group, double k,
+                    int expected, SolveCounters& counters);
 
 /// The same set with its modes in the order `order` (order[b] = index of branch b's mode).
 ModeSet reorder(ModeSet set, const std::vector<int>& order);

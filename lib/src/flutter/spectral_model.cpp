@@ -29,6 +29,30 @@ int mistuning_period(const BladeRow& row) {
   return n;
 }
 
+int mistuned_blade_count(const BladeRow& row) {
+  // Boyer-Moore majority vote, O(N): the only candidate for a blade shared by more than half
+  // the row (then it is also the most common blade, the secular solver's reference).
+  std::size_t candidate = 0;
+  int votes = 0;
+  for (std::size_t i = 0; i < row.blades.size(); ++i) {
+    if (votes == 0) {
+      candidate = i;
+      votes = 1;
+    } else {
+      votes += row.blades[i] == row.blades[candidate] ? 1 : -1;
+    }
+  }
+  int m = 0;
+  for (const BladeProperties& b : row.blades) m += b == row.blades[candidate] ? 0 : 1;
+  return 2 * m < row.size() ? m : row.size();
+}
+
+bool secular_applies(const BladeRow& row) {
+  const int d = dofs_per_blade(row.dof);
+  return has_common_elastic_axis(row) && row.size() * d <= kSecularLimit &&
+         mistuned_blade_count(row) * d <= kSecularUnknowns;
+}
+
 std::unique_ptr<SpectralModel> make_spectral_model(const BladeRow& row,
                                                    const EigenStrategy& strategy) {
   if (!strategy.backend) return make_strategy_model(row, strategy);
@@ -57,10 +81,19 @@ std::unique_ptr<SpectralModel> make_spectral_model(const BladeRow& row,
     }
     case EigenBackend::LeastStable:
       return make_least_stable_model(row, LeastStableOptions{});
+    case EigenBackend::Secular: {
+      if (!has_common_elastic_axis(row)) {
+        throw std::invalid_argument(
+            "eigen backend 'secular': the blades' elastic axes differ; use 'dense-physical', "
+            "'least-stable' or 'automatic'");
+      }
+      return make_secular_model(row);
+    }
     case EigenBackend::Automatic: {
       const int p = mistuning_period(row);
       if (p < row.size()) return make_periodic_model(row, p);
       if (row.size() * dofs_per_blade(row.dof) > kDenseEigenLimit) {
+        if (secular_applies(row)) return make_secular_model(row);
         return make_least_stable_model(row, LeastStableOptions{});
       }
       return make_dense_physical_model(row);

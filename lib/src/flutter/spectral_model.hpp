@@ -96,9 +96,26 @@ int mistuning_period(const BladeRow& row);
 /// path under Automatic: a dense eigen-solve of 1024 x 1024 costs ~10 s here (bench/RESULTS.md).
 inline constexpr int kDenseEigenLimit = 512;
 
+/// Automatic takes the secular path (every eigenvalue, certified) above kDenseEigenLimit when
+/// at most kSecularUnknowns = m d unknowns are mistuned (m blades differ from the most common
+/// blade) and N d <= kSecularLimit (every mode's N x 2 shape is kept per k: O((N d)^2)
+/// memory, 64 MiB per locus point at N d = 2048). Cost per k ~O((N d)^2 m d): 3.6 s at
+/// N = 1024, m = 1 (bench/RESULTS.md), against ~1.5 s for an uncertified least-stable subset.
+inline constexpr int kSecularUnknowns = 16;
+inline constexpr int kSecularLimit = 4096;
+
+/// Blades that differ from the majority blade (shared by more than half the row; then the
+/// most common one, the secular equation's reference and m), or N when there is none. O(N).
+int mistuned_blade_count(const BladeRow& row);
+
+/// The row suits the secular path under Automatic: a common elastic axis, m d <= kSecularUnknowns
+/// and N d <= kSecularLimit.
+bool secular_applies(const BladeRow& row);
+
 /// The model of `strategy`: its built-in backend when it has one (Automatic: tuned or periodic
-/// when the period P < N, else dense physical up to kDenseEigenLimit unknowns, else the
-/// least-stable subset), otherwise its solve function as one group.
+/// when the period P < N, else dense physical up to kDenseEigenLimit unknowns, else secular
+/// where secular_applies, else the least-stable subset), otherwise its solve function as one
+/// group.
 /// Throws std::invalid_argument when a forced backend does not apply (Tuned for a mistuned
 /// row, Periodic for a row without a period below N).
 std::unique_ptr<SpectralModel> make_spectral_model(const BladeRow& row,

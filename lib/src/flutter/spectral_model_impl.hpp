@@ -22,6 +22,10 @@ std::unique_ptr<SpectralModel> make_dense_physical_model(const BladeRow& row);
 std::unique_ptr<SpectralModel> make_least_stable_model(const BladeRow& row,
                                                        const LeastStableOptions& options);
 
+/// One group: every eigenvalue by the secular equation (fast/secular_eigen.hpp) of a row with a
+/// few mistuned blades and a common elastic axis; an incomplete solve throws.
+std::unique_ptr<SpectralModel> make_secular_model(const BladeRow& row);
+
 /// One group: the modes `strategy.solve` returns (any back-end, e.g. the E-matrix reference).
 std::unique_ptr<SpectralModel> make_strategy_model(const BladeRow& row,
                                                    const EigenStrategy& strategy);

@@ -38,6 +38,11 @@ class AeroCache {
   /// The table at k (> 0, finite): computed on first use, then returned from the cache. The
   /// reference stays valid until clear() or destruction.
   const AeroTable& table(double k);
+  /// The table at k without keeping it: for one-off points such as a root finder's trial k's,
+  /// which would otherwise each hold a table of N entries for the cache's lifetime (the
+  /// refined crossings of a 4096-blade search: ~1 GB). A k already cached is copied from the
+  /// cache (a hit); otherwise counted as an evaluation.
+  AeroTable evaluate(double k);
 
   std::size_t size() const { return tables_.size(); }
   /// Tables computed (cache misses) and the wall time spent computing them.

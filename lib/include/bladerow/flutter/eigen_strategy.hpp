@@ -38,12 +38,25 @@ using EigenSolveFn = std::function<EigenResult(const BladeRow& row, const AeroTa
 ///                   every k was certified (the solver's Bauer-Fike bound, and the 10th mu_bar
 ///                   <= 0 so that no unstable eigenvalue was left out); an uncertified search
 ///                   can miss a branch that crosses mu_bar = 0 outside the tracked set.
+///  * Secular:       a row with a few mistuned blades (m blades differ from the most common
+///                   one; common elastic axis): every eigenvalue by the secular equation of
+///                   size m d (fast/secular_eigen.hpp, O((N d)^2) per k), complete by its trace
+///                   check (an incomplete solve is an error, never a silent subset).
 ///  * Automatic:     Tuned when the row is tuned, Periodic when its period P is below N, else
 ///                   DensePhysical (the same eigenvalues as DenseEMatrix, cheaper assembly) up
-///                   to N d = 512 unknowns, else LeastStable.
+///                   to N d = 512 unknowns, else Secular for a few mistuned blades (m d <= 16,
+///                   N d <= 4096: every branch, certified), else LeastStable.
 /// The root locus and the flutter search track branches within each independent block
 /// (wave r, or the P waves of a periodic block), which is exact: blocks never exchange modes.
-enum class EigenBackend { DenseEMatrix, DensePhysical, Tuned, Periodic, LeastStable, Automatic };
+enum class EigenBackend {
+  DenseEMatrix,
+  DensePhysical,
+  Tuned,
+  Periodic,
+  LeastStable,
+  Automatic,
+  Secular
+};
 
 struct EigenStrategy {
   std::string name;    ///< for reports ("dense-e-matrix", "tuned", or the user's name)
@@ -54,13 +67,15 @@ struct EigenStrategy {
   std::optional<EigenBackend> backend = std::nullopt;
 };
 
-/// "dense-e-matrix", "dense-physical", "tuned", "periodic", "least-stable", "automatic".
+/// "dense-e-matrix", "dense-physical", "tuned", "periodic", "least-stable", "automatic",
+/// "secular".
 std::string ToString(EigenBackend backend);
 /// Inverse of ToString; throws std::invalid_argument listing the admissible names.
 EigenBackend EigenBackendFromString(const std::string& name);
 
 /// The path a root locus or a flutter search with `strategy` runs for `row`, without solving:
-/// "tuned", "periodic", "dense-physical", "dense-e-matrix", "least-stable" or the strategy's
+/// "tuned", "periodic", "dense-physical", "dense-e-matrix", "least-stable", "secular" or the
+/// strategy's
 /// name, and the
 /// number of independent blocks its branches are tracked in. Throws std::invalid_argument
 /// where make_eigen_strategy's backend does not apply to the row (e.g. Tuned for a mistuned row).
