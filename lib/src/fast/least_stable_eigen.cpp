@@ -177,6 +177,196 @@ double operator_scale(const RowImpedance& model, double gamma_scale) {
   return a + b;
 }
 
+using Pair = std::pair<cd, Eigen::VectorXcd>;  // (gamma, x)
+
+bool less_stable_first(const Pair& a, const Pair& b) {
+  const ComplexFrequency fa = frequency_from_gamma(a.first), fb = frequency_from_gamma(b.first);
+  if (fa.mu_bar != fb.mu_bar) return fa.mu_bar > fb.mu_bar;
+  return fa.nu_bar > fb.nu_bar;
+}
+
+// Every eigenpair by the dense eigen-solve of K^{-1}(M + A) (rows too small for Arnoldi),
+// least stable first.
+std::vector<Pair> dense_pairs(const RowImpedance& model) {
+  const int n = static_cast<int>(model.size());
+  Eigen::MatrixXcd h = model.to_dense(0.0);
+  for (int i = 0; i < n; ++i) h.row(i) /= model.blade(i / model.dofs()).stiffness(i % model.dofs());
+  const detail::DenseEigenDecomposition es =
+      detail::dense_eigen(h, detail::EigenvectorSides::Right);
+  std::vector<Pair> pairs;
+  for (int j = 0; j < n; ++j) pairs.emplace_back(es.values(j), es.right.col(j));
+  std::stable_sort(pairs.begin(), pairs.end(), less_stable_first);
+  return pairs;
+}
+
+// The shift-invert Arnoldi search of the header ("Shifts", "What is guaranteed"): runs at the
+// first shifts, then further shifts while an uncovered tuned inclusion disc could hold an
+// eigenvalue less stable than the count-th found; fills the summary's search fields.
+class ShiftInvertSearch {
+ public:
+  ShiftInvertSearch(std::shared_ptr<const KrylovSolver> solver, const LeastStableOptions& options,
+                    const std::vector<TunedMode>& tuned_modes, int search, double gamma_scale,
+                    double spread, LeastStableSummary& s)
+      : solver_(std::move(solver)),
+        model_(solver_->model()),
+        options_(options),
+        tuned_modes_(tuned_modes),
+        search_(search),
+        gamma_scale_(gamma_scale),
+        spread_(spread),
+        s_(s) {}
+
+  /// The least stable pairs found, sorted least stable first.
+  std::vector<Pair> run() {
+    const int n = static_cast<int>(model_.size());
+    const bool provable = std::isfinite(s_.inclusion_radius);
+    // Where unprovable (mistuned axes), the uncovered-disc search uses ||H - H_0|| estimated
+    // without kappa(V) (a heuristic radius).
+    const double radius_for_search = provable ? s_.inclusion_radius : spread_;
+    shifts_ = first_shifts();
+    s_.shift = shifts_.front();
+    ncv_ = std::min(
+        n, options_.subspace > 0 ? options_.subspace : std::max(3 * search_, search_ + 30));
+    // The caller's start, else a deterministic one with every component non-zero.
+    start_ = options_.start;
+    if (start_.size() == 0) {
+      start_.resize(n);
+      const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
+      for (int i = 0; i < n; ++i) start_(i) = cd(z[2 * i], z[2 * i + 1]);
+    }
+    for (cd sigma : shifts_) run_shift(sigma);
+    // Further shifts while a tuned inclusion disc outside every searched disc could hold an
+    // eigenvalue less stable than the count-th found (the certification test).
+    for (;;) {
+      std::stable_sort(pairs_.begin(), pairs_.end(), less_stable_first);
+      const double mu_star = static_cast<int>(pairs_.size()) >= options_.count
+                                 ? frequency_from_gamma(pairs_[options_.count - 1].first).mu_bar
+                                 : -std::numeric_limits<double>::infinity();
+      double worst = -std::numeric_limits<double>::infinity();
+      double best_new = -std::numeric_limits<double>::infinity();
+      cd new_center = 0.0;
+      for (const auto& t : tuned_modes_) {
+        bool covered = false, explored = false;
+        for (std::size_t j = 0; j < shifts_.size(); ++j) {
+          const double dist = std::abs(t.gamma - shifts_[j]);
+          covered = covered || dist + radius_for_search < radii_[j];
+          explored = explored || dist < radii_[j];
+        }
+        if (covered) continue;
+        const double bound = max_mu_bar_on_disc(t.gamma, radius_for_search);
+        worst = std::max(worst, bound);
+        // A new shift only where nothing has been searched yet (a shift inside a searched
+        // disc would find the same eigenvalues again).
+        if (!explored && bound >= mu_star && bound > best_new) {
+          best_new = bound;
+          new_center = t.gamma;
+        }
+      }
+      s_.mu_bar_bound = provable ? worst : std::numeric_limits<double>::infinity();
+      s_.certified =
+          provable && static_cast<int>(pairs_.size()) >= options_.count && worst < mu_star;
+      if (s_.certified || !std::isfinite(best_new) ||
+          static_cast<int>(shifts_.size()) >= options_.max_shifts) {
+        break;
+      }
+      shifts_.push_back(shift_at(new_center));
+      run_shift(shifts_.back());
+    }
+    s_.shifts = static_cast<int>(shifts_.size());
+    return std::move(pairs_);
+  }
+
+ private:
+  // A shift is never put exactly on a tuned eigenvalue: a mistuned eigenvalue may sit within
+  // rounding of it and make Z(sigma) numerically singular. It is moved towards less stable
+  // (larger Im gamma) by 20 times the distance from lambda to its nearest distinct tuned
+  // neighbour, at most a quarter of the perturbation estimate ||H - H_0||, at least
+  // 1e-9 |lambda|. The local spacing matters at large N: a branch that mistuning hardly moves
+  // (the bending modes of a row mistuned in omega_alpha) has N eigenvalues ~1/N apart, and a
+  // shift ||H - H_0|| / 4 away from them sees hundreds at almost the same distance, so the
+  // shift-invert Arnoldi iteration cannot separate the nearest ones (Rotor-12-like row, sigma =
+  // 1 % on omega_alpha, N = 4096: no Ritz value converged in 300 restarts). Closer to the
+  // branch's least stable end the nearest ones separate; much closer (half a spacing) Z(sigma)
+  // is so nearly singular that the preconditioned GMRES solves stall. 20 spacings: N = 1024
+  // 1.1 s instead of 4.0 s (same eigenvalues), N = 4096 27 s instead of no result.
+  cd shift_at(cd lambda) const {
+    double gap = std::numeric_limits<double>::infinity();
+    for (const auto& t : tuned_modes_) {
+      const double d = std::abs(t.gamma - lambda);
+      if (d > 1e-12 * std::abs(lambda)) gap = std::min(gap, d);
+    }
+    const double offset =
+        std::max(std::min(20.0 * gap, 0.25 * std::max(spread_, 1e-6 * std::abs(lambda))),
+                 1e-9 * std::abs(lambda));
+    return lambda + cd(0.0, offset);
+  }
+
+  // The given shift, or one per group of the `search` least stable tuned eigenvalues (greedy,
+  // groups 0.2 |lambda| apart; e.g. the bending and the torsion branch of a coupled row).
+ public:
+  std::vector<cd> first_shifts() const {
+    std::vector<cd> shifts;
+    if (options_.shift) {
+      shifts.push_back(*options_.shift);
+    } else {
+      for (int k = 0; k < std::min<int>(search_, static_cast<int>(tuned_modes_.size())); ++k) {
+        const cd l = tuned_modes_[k].gamma;
+        bool near = false;
+        for (cd sh : shifts) near = near || std::abs(l - sh) <= 0.2 * std::abs(l);
+        if (!near && static_cast<int>(shifts.size()) < options_.max_shifts) {
+          shifts.push_back(shift_at(l));
+        }
+      }
+    }
+    if (shifts.empty()) shifts.push_back(shift_at(tuned_modes_.front().gamma));
+    return shifts;
+  }
+
+ private:
+  // One shift-invert run: the `search` eigenvalues nearest sigma, new ones added to the pairs.
+  void run_shift(cd sigma) {
+    const int n = static_cast<int>(model_.size());
+    const MistunedEigenOperator op(solver_);
+    const MistunedShiftSolver shift_solver =
+        op.shift_solver(sigma, options_.preconditioner, options_.coarse_waves);
+    const auto apply = [&](const cd* x, cd* y) {
+      const Eigen::Map<const Eigen::VectorXcd> xin(x, n);
+      Eigen::Map<Eigen::VectorXcd>(y, n) = shift_solver.solve(xin);
+    };
+    const detail::ArpackResult res = detail::arpack_shift_invert(
+        n, search_, ncv_, sigma, apply, start_, options_.tolerance, options_.max_restarts);
+    s_.operator_solves += shift_solver.operator_solves();
+    s_.max_inner_residual = std::max(s_.max_inner_residual, shift_solver.worst_residual());
+    s_.gmres_iterations += shift_solver.gmres_iterations();
+    if (shift_solver.preconditioner() == ShiftPreconditioner::Circulant) ++s_.circulant_shifts;
+    s_.arnoldi_restarts += res.restarts;
+    double radius = 0.0;
+    for (Eigen::Index j = 0; j < res.values.size(); ++j) {
+      radius = std::max(radius, std::abs(res.values(j) - sigma));
+      bool duplicate = false;
+      for (const Pair& p : pairs_) {
+        duplicate = duplicate || std::abs(p.first - res.values(j)) <= 1e-9 * gamma_scale_;
+      }
+      if (!duplicate) pairs_.emplace_back(res.values(j), res.vectors.col(j));
+    }
+    radii_.push_back(radius);
+    s_.search_radius = std::max(s_.search_radius, radius);
+  }
+
+  std::shared_ptr<const KrylovSolver> solver_;
+  const RowImpedance& model_;
+  const LeastStableOptions& options_;
+  const std::vector<TunedMode>& tuned_modes_;
+  int search_;
+  double gamma_scale_, spread_;
+  LeastStableSummary& s_;
+  int ncv_ = 0;
+  Eigen::VectorXcd start_;
+  std::vector<cd> shifts_;
+  std::vector<double> radii_;
+  std::vector<Pair> pairs_;
+};
+
 }  // namespace
 
 EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
@@ -208,162 +398,31 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   s.requested = options.count;
   const int search = std::min(
       options.search > 0 ? options.search : std::max(2 * options.count, options.count + 10), n - 2);
-  // First shifts: the given one, or one per group of the `search` least stable tuned
-  // eigenvalues (greedy, groups 0.2 |lambda| apart; e.g. the bending and the torsion branch of
-  // a coupled row).
   s.inclusion_radius = bauer_fike_radius(model, tuned);
-  const bool provable = std::isfinite(s.inclusion_radius);
-  // Where unprovable (mistuned axes), the uncovered-disc search uses ||H - H_0|| estimated
-  // without kappa(V) (a heuristic radius).
-  const double spread = perturbation_estimate(model, tuned);
-  const double radius_for_search = provable ? s.inclusion_radius : spread;
-  // A shift is never put exactly on a tuned eigenvalue: a mistuned eigenvalue may sit within
-  // rounding of it and make Z(sigma) numerically singular. It is moved towards less stable
-  // (larger Im gamma) by 20 times the distance from lambda to its nearest distinct tuned
-  // neighbour, at most a quarter of the perturbation estimate ||H - H_0||, at least
-  // 1e-9 |lambda|. The local spacing matters at large N: a branch that mistuning hardly moves
-  // (the bending modes of a row mistuned in omega_alpha) has N eigenvalues ~1/N apart, and a
-  // shift ||H - H_0|| / 4 away from them sees hundreds at almost the same distance, so the
-  // shift-invert Arnoldi iteration cannot separate the nearest ones (Rotor-12-like row, sigma =
-  // 1 % on omega_alpha, N = 4096: no Ritz value converged in 300 restarts). Closer to the
-  // branch's least stable end the nearest ones separate; much closer (half a spacing) Z(sigma)
-  // is so nearly singular that the preconditioned GMRES solves stall. 20 spacings: N = 1024
-  // 1.1 s instead of 4.0 s (same eigenvalues), N = 4096 27 s instead of no result.
-  const auto shift_at = [&](cd lambda) {
-    double gap = std::numeric_limits<double>::infinity();
-    for (const auto& t : tuned_modes) {
-      const double d = std::abs(t.gamma - lambda);
-      if (d > 1e-12 * std::abs(lambda)) gap = std::min(gap, d);
-    }
-    const double offset =
-        std::max(std::min(20.0 * gap, 0.25 * std::max(spread, 1e-6 * std::abs(lambda))),
-                 1e-9 * std::abs(lambda));
-    return lambda + cd(0.0, offset);
-  };
-  std::vector<cd> shifts;
-  if (options.shift) {
-    shifts.push_back(*options.shift);
-  } else {
-    for (int k = 0; k < std::min<int>(search, static_cast<int>(tuned_modes.size())); ++k) {
-      const cd l = tuned_modes[k].gamma;
-      bool near = false;
-      for (cd sh : shifts) near = near || std::abs(l - sh) <= 0.2 * std::abs(l);
-      if (!near && static_cast<int>(shifts.size()) < options.max_shifts) {
-        shifts.push_back(shift_at(l));
-      }
-    }
-  }
-  if (shifts.empty()) shifts.push_back(shift_at(tuned_modes.front().gamma));
-  s.shift = shifts.front();
-
-  struct Pair {
-    cd gamma;
-    Eigen::VectorXcd x;
-  };
+  ShiftInvertSearch arnoldi(solver, options, tuned_modes, search, gamma_scale,
+                            perturbation_estimate(model, tuned), s);
   std::vector<Pair> pairs;
-  std::vector<double> radii;
-  auto by_stability = [](const Pair& a, const Pair& b) {
-    const ComplexFrequency fa = frequency_from_gamma(a.gamma), fb = frequency_from_gamma(b.gamma);
-    if (fa.mu_bar != fb.mu_bar) return fa.mu_bar > fb.mu_bar;
-    return fa.nu_bar > fb.nu_bar;
-  };
   if (search < options.count || n < 4) {
     s.method = LeastStableMethod::Dense;
-    Eigen::MatrixXcd h = model.to_dense(0.0);
-    for (int i = 0; i < n; ++i)
-      h.row(i) /= model.blade(i / model.dofs()).stiffness(i % model.dofs());
-    const detail::DenseEigenDecomposition es =
-        detail::dense_eigen(h, detail::EigenvectorSides::Right);
-    for (int j = 0; j < n; ++j) pairs.push_back({es.values(j), es.right.col(j)});
-    std::stable_sort(pairs.begin(), pairs.end(), by_stability);
+    const std::vector<cd> shifts = arnoldi.first_shifts();  // reported, not used
+    s.shift = shifts.front();
+    s.shifts = static_cast<int>(shifts.size());
+    pairs = dense_pairs(model);
     s.inclusion_radius = 0.0;
     s.mu_bar_bound = -std::numeric_limits<double>::infinity();
     s.certified = true;
   } else {
     s.method = LeastStableMethod::ShiftInvertArnoldi;
-    const int ncv =
-        std::min(n, options.subspace > 0 ? options.subspace : std::max(3 * search, search + 30));
-    const MistunedEigenOperator op(solver);
-    // The caller's start, else a deterministic one with every component non-zero.
-    Eigen::VectorXcd start = options.start;
-    if (start.size() == 0) {
-      start.resize(n);
-      const std::vector<double> z = standard_normal_sequence(12345, 2 * n);
-      for (int i = 0; i < n; ++i) start(i) = cd(z[2 * i], z[2 * i + 1]);
-    }
-    auto run_shift = [&](cd sigma) {
-      const MistunedShiftSolver shift_solver =
-          op.shift_solver(sigma, options.preconditioner, options.coarse_waves);
-      const auto apply = [&](const cd* x, cd* y) {
-        const Eigen::Map<const Eigen::VectorXcd> xin(x, n);
-        Eigen::Map<Eigen::VectorXcd>(y, n) = shift_solver.solve(xin);
-      };
-      const detail::ArpackResult res = detail::arpack_shift_invert(
-          n, search, ncv, sigma, apply, start, options.tolerance, options.max_restarts);
-      s.operator_solves += shift_solver.operator_solves();
-      s.max_inner_residual = std::max(s.max_inner_residual, shift_solver.worst_residual());
-      s.gmres_iterations += shift_solver.gmres_iterations();
-      if (shift_solver.preconditioner() == ShiftPreconditioner::Circulant) ++s.circulant_shifts;
-      s.arnoldi_restarts += res.restarts;
-      double radius = 0.0;
-      for (Eigen::Index j = 0; j < res.values.size(); ++j) {
-        radius = std::max(radius, std::abs(res.values(j) - sigma));
-        bool duplicate = false;
-        for (const Pair& p : pairs) {
-          duplicate = duplicate || std::abs(p.gamma - res.values(j)) <= 1e-9 * gamma_scale;
-        }
-        if (!duplicate) pairs.push_back({res.values(j), res.vectors.col(j)});
-      }
-      radii.push_back(radius);
-      s.search_radius = std::max(s.search_radius, radius);
-    };
-    for (cd sigma : shifts) run_shift(sigma);
-    // Further shifts while a tuned inclusion disc outside every searched disc could hold an
-    // eigenvalue less stable than the count-th found (the certification test).
-    for (;;) {
-      std::stable_sort(pairs.begin(), pairs.end(), by_stability);
-      const double mu_star = static_cast<int>(pairs.size()) >= options.count
-                                 ? frequency_from_gamma(pairs[options.count - 1].gamma).mu_bar
-                                 : -std::numeric_limits<double>::infinity();
-      double worst = -std::numeric_limits<double>::infinity();
-      double best_new = -std::numeric_limits<double>::infinity();
-      cd new_center = 0.0;
-      for (const auto& t : tuned_modes) {
-        bool covered = false, explored = false;
-        for (std::size_t j = 0; j < shifts.size(); ++j) {
-          const double dist = std::abs(t.gamma - shifts[j]);
-          covered = covered || dist + radius_for_search < radii[j];
-          explored = explored || dist < radii[j];
-        }
-        if (covered) continue;
-        const double bound = max_mu_bar_on_disc(t.gamma, radius_for_search);
-        worst = std::max(worst, bound);
-        // A new shift only where nothing has been searched yet (a shift inside a searched
-        // disc would find the same eigenvalues again).
-        if (!explored && bound >= mu_star && bound > best_new) {
-          best_new = bound;
-          new_center = t.gamma;
-        }
-      }
-      s.mu_bar_bound = provable ? worst : std::numeric_limits<double>::infinity();
-      s.certified = provable && static_cast<int>(pairs.size()) >= options.count && worst < mu_star;
-      if (s.certified || !std::isfinite(best_new) ||
-          static_cast<int>(shifts.size()) >= options.max_shifts) {
-        break;
-      }
-      shifts.push_back(shift_at(new_center));
-      run_shift(shifts.back());
-    }
+    pairs = arnoldi.run();
   }
   s.found = static_cast<int>(pairs.size());
-  s.shifts = static_cast<int>(shifts.size());
   const int keep = std::min(options.count, static_cast<int>(pairs.size()));
   EigenResult result;
   Eigen::VectorXcd zx(n);
   for (int i = 0; i < keep; ++i) {
-    model.apply(pairs[i].gamma, pairs[i].x, zx);
-    s.max_residual = std::max(s.max_residual, zx.norm() / (z_scale * pairs[i].x.norm()));
-    result.modes.push_back(make_mode(model, pairs[i].gamma, pairs[i].x));
+    model.apply(pairs[i].first, pairs[i].second, zx);
+    s.max_residual = std::max(s.max_residual, zx.norm() / (z_scale * pairs[i].second.norm()));
+    result.modes.push_back(make_mode(model, pairs[i].first, pairs[i].second));
   }
   if (keep < options.count) s.certified = false;
   if (summary != nullptr) *summary = s;
