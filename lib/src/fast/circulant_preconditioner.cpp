@@ -65,6 +65,164 @@ Eigen::Map<const RowMajor> block(const std::vector<cd>& flat, int m, int rows, i
                                     cols);
 }
 
+int wrap(int m, int n) {
+  return ((m % n) + n) % n;
+}
+
+// Means of M_s, K_s (and of the axis maps L_s, R_s; the identity with a common axis).
+struct BladeMeans {
+  Eigen::MatrixXcd m_bar;
+  Eigen::VectorXcd k_bar;
+  Eigen::MatrixXcd l_bar, r_bar;
+};
+
+BladeMeans blade_means(const RowImpedance& model, bool axes) {
+  const int n = model.blades(), d = model.dofs(), da = model.aero().block_size();
+  const double inv_n = 1.0 / static_cast<double>(n);
+  BladeMeans mean;
+  mean.m_bar = Eigen::MatrixXcd::Zero(d, d);
+  mean.k_bar = Eigen::VectorXcd::Zero(d);
+  mean.l_bar = Eigen::MatrixXcd::Zero(d, da);
+  mean.r_bar = Eigen::MatrixXcd::Zero(da, d);
+  for (int s = 0; s < n; ++s) {
+    mean.m_bar += model.blade(s).mass;
+    mean.k_bar += model.blade(s).stiffness;
+    if (axes) {
+      mean.l_bar += model.load_map(s);
+      mean.r_bar += model.motion_map(s);
+    }
+  }
+  mean.m_bar *= inv_n;
+  mean.k_bar *= inv_n;
+  if (axes) {
+    mean.l_bar *= inv_n;
+    mean.r_bar *= inv_n;
+  } else {
+    mean.l_bar.setIdentity();
+    mean.r_bar.setIdentity();
+  }
+  return mean;
+}
+
+// D~_m, dL~_m, dR~_m: (1/N) sum_s (.)_s e^{-i beta_m s} of the deviations D_s(sigma), L_s -
+// L_bar (d x da), R_s - R_bar (da x d); the last two with mistuned axes only (else empty).
+struct DeviationWaves {
+  std::vector<cd> dev, dl, dr;
+};
+
+DeviationWaves deviation_waves(const RowImpedance& model, const BladeMeans& mean, cd sigma,
+                               bool axes) {
+  const int n = model.blades(), d = model.dofs(), dd = d * d, da = model.aero().block_size();
+  std::vector<cd> dev(static_cast<std::size_t>(n) * dd);
+  std::vector<cd> dev_l, dev_r;  // L_s - L_bar (d x da), R_s - R_bar (da x d): axes only
+  if (axes) {
+    dev_l.resize(static_cast<std::size_t>(n) * d * da);
+    dev_r.resize(dev_l.size());
+  }
+  for (int s = 0; s < n; ++s) {
+    const ImpedanceBlocks& b = model.blade(s);
+    for (int i = 0; i < d; ++i) {
+      for (int j = 0; j < d; ++j) {
+        cd v = b.mass(i, j) - mean.m_bar(i, j);
+        if (i == j) v -= sigma * (b.stiffness(i) - mean.k_bar(i));
+        dev[static_cast<std::size_t>(s) * dd + i * d + j] = v;
+      }
+    }
+    if (axes) {
+      const Eigen::MatrixXcd l = model.load_map(s) - mean.l_bar,
+                             r = model.motion_map(s) - mean.r_bar;
+      for (int i = 0; i < d; ++i) {
+        for (int j = 0; j < da; ++j) {
+          dev_l[static_cast<std::size_t>(s) * d * da + i * da + j] = l(i, j);
+          dev_r[static_cast<std::size_t>(s) * d * da + j * d + i] = r(j, i);
+        }
+      }
+    }
+  }
+  DeviationWaves waves;
+  waves.dev = block_dft(n, d, d, dev);
+  if (axes) {
+    waves.dl = block_dft(n, d, da, dev_l);
+    waves.dr = block_dft(n, da, d, dev_r);
+  }
+  return waves;
+}
+
+// T_r(sigma) = M_bar + L_bar A_r R_bar - sigma K_bar (A_r: C's da x da symbol), row-major flat.
+std::vector<cd> circulant_blocks(const RowImpedance& model, const BladeMeans& mean, cd sigma,
+                                 bool axes) {
+  const int n = model.blades(), d = model.dofs(), dd = d * d, da = model.aero().block_size();
+  const std::vector<cd>& a = model.aero().flat_symbol();
+  std::vector<cd> t(static_cast<std::size_t>(n) * dd);
+  for (int r = 0; r < n; ++r) {
+    Eigen::MatrixXcd tr =
+        axes ? Eigen::MatrixXcd(mean.m_bar + mean.l_bar * block(a, r, da, da) * mean.r_bar)
+             : Eigen::MatrixXcd(mean.m_bar + block(a, r, da, da));
+    tr.diagonal() -= sigma * mean.k_bar;
+    for (int i = 0; i < d; ++i) {
+      for (int j = 0; j < d; ++j) t[static_cast<std::size_t>(r) * dd + i * d + j] = tr(i, j);
+    }
+  }
+  return t;
+}
+
+// Coarse set: the `count` waves of smallest sigma_min(T_r), ties to the lower r.
+std::vector<int> nearest_singular_waves(const std::vector<cd>& t, int n, int d, int count) {
+  const int k = std::min(count, n), dd = d * d;
+  std::vector<double> smin(static_cast<std::size_t>(n));
+  for (int r = 0; r < n; ++r)
+    smin[r] = smallest_singular_value(t.data() + static_cast<std::size_t>(r) * dd, d);
+  std::vector<int> order(static_cast<std::size_t>(n));
+  std::iota(order.begin(), order.end(), 0);
+  const auto nearer = [&](int x, int y) { return smin[x] != smin[y] ? smin[x] < smin[y] : x < y; };
+  std::partial_sort(order.begin(), order.begin() + k, order.end(), nearer);
+  return std::vector<int>(order.begin(), order.begin() + k);
+}
+
+// The mistuned-axes terms of E_S's block (r, r'), added to blk:
+//   L_bar A_r dR~_{r - r'} + dL~_{r - r'} A_r' R_bar + sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}.
+void add_axis_coupling(const RowImpedance& model, const BladeMeans& mean,
+                       const DeviationWaves& waves, int r, int rq, Eigen::MatrixXcd& blk) {
+  const int n = model.blades(), d = model.dofs(), da = model.aero().block_size();
+  const std::vector<cd>& a = model.aero().flat_symbol();
+  const int m = wrap(r - rq, n);
+  blk += mean.l_bar * block(a, r, da, da) * block(waves.dr, m, da, d);
+  blk += block(waves.dl, m, d, da) * block(a, rq, da, da) * mean.r_bar;
+  // sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}: O(N d^2 da^2) per block, no allocation.
+  for (int r2 = 0; r2 < n; ++r2) {
+    const cd* l = waves.dl.data() + static_cast<std::size_t>(wrap(r - r2, n)) * d * da;
+    const cd* c = a.data() + static_cast<std::size_t>(r2) * da * da;
+    const cd* rr = waves.dr.data() + static_cast<std::size_t>(wrap(r2 - rq, n)) * da * d;
+    for (int u = 0; u < da; ++u) {
+      for (int v = 0; v < da; ++v) {
+        for (int i = 0; i < d; ++i) {
+          const cd lc = l[i * da + u] * c[u * da + v];
+          for (int j = 0; j < d; ++j) blk(i, j) += lc * rr[v * d + j];
+        }
+      }
+    }
+  }
+}
+
+// E_S: block (p, q) = delta T_r + D~_{r - r'} (+ with mistuned axes: L_bar A_r dR~_{r - r'}
+// + dL~_{r - r'} A_r' R_bar + sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}), r = S_p, r' = S_q.
+Eigen::MatrixXcd coarse_block(const RowImpedance& model, const BladeMeans& mean,
+                              const DeviationWaves& waves, const std::vector<cd>& t,
+                              const std::vector<int>& coarse, bool axes) {
+  const int n = model.blades(), d = model.dofs(), k = static_cast<int>(coarse.size());
+  Eigen::MatrixXcd e(static_cast<Eigen::Index>(k) * d, static_cast<Eigen::Index>(k) * d);
+  for (int p = 0; p < k; ++p) {
+    for (int q = 0; q < k; ++q) {
+      const int r = coarse[p], rq = coarse[q], m = wrap(r - rq, n);
+      Eigen::MatrixXcd blk = block(waves.dev, m, d, d);
+      if (p == q) blk += block(t, r, d, d);
+      if (axes) add_axis_coupling(model, mean, waves, r, rq, blk);
+      e.block(p * d, q * d, d, d) = blk;
+    }
+  }
+  return e;
+}
+
 }  // namespace
 
 CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd sigma,
@@ -77,116 +235,16 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
   if (!(std::isfinite(sigma.real()) && std::isfinite(sigma.imag()))) {
     throw std::invalid_argument("CirculantPreconditioner: sigma must be finite");
   }
-  const int n = n_, d = d_, dd = d * d, da = model.aero().block_size();
+  const int n = n_, d = d_, dd = d * d;
   const bool axes = !model.common_axis();
-  const double inv_n = 1.0 / static_cast<double>(n);
-  const auto wrap = [n](int m) { return ((m % n) + n) % n; };
 
-  // Means of M_s, K_s (and of the axis maps L_s, R_s), and the deviations.
-  Eigen::MatrixXcd m_bar = Eigen::MatrixXcd::Zero(d, d);
-  Eigen::VectorXcd k_bar = Eigen::VectorXcd::Zero(d);
-  Eigen::MatrixXcd l_bar = Eigen::MatrixXcd::Zero(d, da), r_bar = Eigen::MatrixXcd::Zero(da, d);
-  for (int s = 0; s < n; ++s) {
-    m_bar += model.blade(s).mass;
-    k_bar += model.blade(s).stiffness;
-    if (axes) {
-      l_bar += model.load_map(s);
-      r_bar += model.motion_map(s);
-    }
-  }
-  m_bar *= inv_n;
-  k_bar *= inv_n;
-  if (axes) {
-    l_bar *= inv_n;
-    r_bar *= inv_n;
-  } else {
-    l_bar.setIdentity();
-    r_bar.setIdentity();
-  }
-  std::vector<cd> dev(static_cast<std::size_t>(n) * dd);
-  std::vector<cd> dev_l, dev_r;  // L_s - L_bar (d x da), R_s - R_bar (da x d): axes only
-  if (axes) {
-    dev_l.resize(static_cast<std::size_t>(n) * d * da);
-    dev_r.resize(dev_l.size());
-  }
-  for (int s = 0; s < n; ++s) {
-    const ImpedanceBlocks& b = model.blade(s);
-    for (int i = 0; i < d; ++i) {
-      for (int j = 0; j < d; ++j) {
-        cd v = b.mass(i, j) - m_bar(i, j);
-        if (i == j) v -= sigma * (b.stiffness(i) - k_bar(i));
-        dev[static_cast<std::size_t>(s) * dd + i * d + j] = v;
-      }
-    }
-    if (axes) {
-      const Eigen::MatrixXcd l = model.load_map(s) - l_bar, r = model.motion_map(s) - r_bar;
-      for (int i = 0; i < d; ++i) {
-        for (int j = 0; j < da; ++j) {
-          dev_l[static_cast<std::size_t>(s) * d * da + i * da + j] = l(i, j);
-          dev_r[static_cast<std::size_t>(s) * d * da + j * d + i] = r(j, i);
-        }
-      }
-    }
-  }
-  // D~_m, dL~_m, dR~_m: (1/N) sum_s (.)_s e^{-i beta_m s}.
-  const std::vector<cd> dev_waves = block_dft(n, d, d, dev);
-  const std::vector<cd> dl_waves = axes ? block_dft(n, d, da, dev_l) : std::vector<cd>();
-  const std::vector<cd> dr_waves = axes ? block_dft(n, da, d, dev_r) : std::vector<cd>();
-
-  // T_r(sigma) = M_bar + L_bar A_r R_bar - sigma K_bar (A_r: C's da x da symbol).
-  const std::vector<cd>& a = model.aero().flat_symbol();
-  std::vector<cd> t(static_cast<std::size_t>(n) * dd);
-  for (int r = 0; r < n; ++r) {
-    Eigen::MatrixXcd tr = axes ? Eigen::MatrixXcd(m_bar + l_bar * block(a, r, da, da) * r_bar)
-                               : Eigen::MatrixXcd(m_bar + block(a, r, da, da));
-    tr.diagonal() -= sigma * k_bar;
-    for (int i = 0; i < d; ++i) {
-      for (int j = 0; j < d; ++j) t[static_cast<std::size_t>(r) * dd + i * d + j] = tr(i, j);
-    }
-  }
-
-  // Coarse set: the waves of smallest sigma_min(T_r), ties to the lower r.
-  const int k = std::min(coarse_waves, n);
-  std::vector<double> smin(static_cast<std::size_t>(n));
-  for (int r = 0; r < n; ++r)
-    smin[r] = smallest_singular_value(t.data() + static_cast<std::size_t>(r) * dd, d);
-  std::vector<int> order(static_cast<std::size_t>(n));
-  std::iota(order.begin(), order.end(), 0);
-  const auto nearer = [&](int x, int y) { return smin[x] != smin[y] ? smin[x] < smin[y] : x < y; };
-  std::partial_sort(order.begin(), order.begin() + k, order.end(), nearer);
-  coarse_.assign(order.begin(), order.begin() + k);
-
-  // E_S: block (p, q) = delta T_r + D~_{r - r'} (+ with mistuned axes: L_bar A_r dR~_{r - r'}
-  // + dL~_{r - r'} A_r' R_bar + sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}), r = S_p, r' = S_q.
-  Eigen::MatrixXcd e(static_cast<Eigen::Index>(k) * d, static_cast<Eigen::Index>(k) * d);
-  for (int p = 0; p < k; ++p) {
-    for (int q = 0; q < k; ++q) {
-      const int r = coarse_[p], rq = coarse_[q], m = wrap(r - rq);
-      Eigen::MatrixXcd blk = block(dev_waves, m, d, d);
-      if (p == q) blk += block(t, r, d, d);
-      if (axes) {
-        blk += l_bar * block(a, r, da, da) * block(dr_waves, m, da, d);
-        blk += block(dl_waves, m, d, da) * block(a, rq, da, da) * r_bar;
-        // sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}: O(N d^2 da^2) per block, no allocation.
-        for (int r2 = 0; r2 < n; ++r2) {
-          const cd* l = dl_waves.data() + static_cast<std::size_t>(wrap(r - r2)) * d * da;
-          const cd* c = a.data() + static_cast<std::size_t>(r2) * da * da;
-          const cd* rr = dr_waves.data() + static_cast<std::size_t>(wrap(r2 - rq)) * da * d;
-          for (int u = 0; u < da; ++u) {
-            for (int v = 0; v < da; ++v) {
-              for (int i = 0; i < d; ++i) {
-                const cd lc = l[i * da + u] * c[u * da + v];
-                for (int j = 0; j < d; ++j) blk(i, j) += lc * rr[v * d + j];
-              }
-            }
-          }
-        }
-      }
-      e.block(p * d, q * d, d, d) = blk;
-    }
-  }
+  const BladeMeans mean = blade_means(model, axes);
+  const DeviationWaves waves = deviation_waves(model, mean, sigma, axes);
+  std::vector<cd> t = circulant_blocks(model, mean, sigma, axes);
+  coarse_ = nearest_singular_waves(t, n, d, coarse_waves);
+  const int k = static_cast<int>(coarse_.size());
   if (k > 0) {
-    coarse_lu_.compute(e);
+    coarse_lu_.compute(coarse_block(model, mean, waves, t, coarse_, axes));
     const double rcond = coarse_lu_.rcond();
     if (!(rcond > static_cast<double>(k) * d * std::numeric_limits<double>::epsilon())) {
       singular("the coarse block E_S (" + std::to_string(k) + " waves)", sigma);
