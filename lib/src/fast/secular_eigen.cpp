@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -14,7 +13,7 @@
 #include "bladerow/fast/woodbury_solver.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "fast/block_kernels.hpp"
-#include "fast/fft_engine.hpp"
+#include "fast/secular_function.hpp"
 #include "fast/tuned_green.hpp"
 #include "fast/wave_output.hpp"
 #include "solvers/mode_builder.hpp"
@@ -48,145 +47,11 @@ std::string SecularEigenSummary::BriefReport() const {
 
 namespace {
 
-using RowMap = Eigen::Map<const Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-
 struct TunedEigen {
   int r = 0;
   cd lambda;
   Eigen::VectorXcd v;  // right vector of (B_r - lambda K_0)
   cd first_order = 0.0;
-};
-
-// The secular function's pieces at one gamma.
-class Secular {
- public:
-  Secular(const WoodburySolver& ws, std::vector<cd> poles, std::vector<std::pair<cd, int>> defl)
-      : ws_(ws),
-        n_(ws.model().blades()),
-        d_(ws.model().dofs()),
-        m_(ws.mistuned_count()),
-        poles_(std::move(poles)),
-        deflated_(std::move(defl)) {
-    // Distinct differences s_i - s_j (mod N) and their index.
-    diff_index_.assign(static_cast<std::size_t>(m_) * m_, 0);
-    std::vector<int> where(static_cast<std::size_t>(n_), -1);
-    const std::vector<int>& set = ws.mistuned();
-    for (int i = 0; i < m_; ++i) {
-      for (int j = 0; j < m_; ++j) {
-        const int diff = ((set[i] - set[j]) % n_ + n_) % n_;
-        if (where[diff] < 0) {
-          where[diff] = static_cast<int>(diffs_.size());
-          diffs_.push_back(diff);
-        }
-        diff_index_[i * m_ + j] = where[diff];
-      }
-    }
-    use_fft_ = static_cast<double>(diffs_.size()) > 2.0 * std::log2(static_cast<double>(n_)) + 2;
-    if (use_fft_) fft_ = std::make_unique<detail::FftEngine>(n_, d_ * d_);
-    twiddle_.resize(static_cast<std::size_t>(n_));
-    for (int k = 0; k < n_; ++k) twiddle_[k] = dft_phase(k, 1, n_);
-  }
-
-  // p'/p at gamma (deflated); false if T(gamma) is exactly singular there.
-  bool log_derivative(cd gamma, cd* out) {
-    if (!evaluate(gamma)) return false;
-    cd sum = 0.0;
-    for (cd l : poles_) sum += 1.0 / (gamma - l);
-    for (const auto& [l, count] : deflated_) sum -= static_cast<double>(count) / (gamma - l);
-    if (m_ == 0) {
-      *out = sum;
-      return true;
-    }
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(s_);
-    const cd tr = lu.solve(ds_).trace();
-    *out = sum + tr;
-    return std::isfinite(out->real()) && std::isfinite(out->imag());
-  }
-
-  // S(gamma) (after evaluate).
-  const Eigen::MatrixXcd& s() const { return s_; }
-
-  bool evaluate(cd gamma) {
-    const std::vector<cd> t = ws_.tuned().impedance_flat(gamma);
-    tinv_.resize(t.size());
-    if (detail::invert_blocks(n_, d_, t.data(), 0.0, tinv_.data()) == 0.0) return false;
-    if (m_ == 0) return true;
-    // Symbol of T^{-1} K_0 T^{-1} (derivative of T^{-1}).
-    const Eigen::VectorXcd& k0 = ws_.tuned().reference().stiffness;
-    dtinv_.resize(t.size());
-    const int dd = d_ * d_;
-    for (int r = 0; r < n_; ++r) {
-      const RowMap a(tinv_.data() + static_cast<std::size_t>(r) * dd, d_, d_);
-      Eigen::Map<Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> b(
-          dtinv_.data() + static_cast<std::size_t>(r) * dd, d_, d_);
-      b = a * k0.asDiagonal() * a;
-    }
-    green_at_differences(tinv_, g_);
-    green_at_differences(dtinv_, dg_);
-    const int md = m_ * d_;
-    Eigen::MatrixXcd g(md, md), dg(md, md);
-    for (int i = 0; i < m_; ++i) {
-      for (int j = 0; j < m_; ++j) {
-        const int k = diff_index_[i * m_ + j];
-        g.block(i * d_, j * d_, d_, d_) =
-            RowMap(g_.data() + static_cast<std::size_t>(k) * dd, d_, d_);
-        dg.block(i * d_, j * d_, d_, d_) =
-            RowMap(dg_.data() + static_cast<std::size_t>(k) * dd, d_, d_);
-      }
-    }
-    s_ = Eigen::MatrixXcd::Identity(md, md);
-    ds_.resize(md, md);
-    for (int i = 0; i < m_; ++i) {
-      Eigen::MatrixXcd c = ws_.mass_deviation(i);
-      c.diagonal() -= gamma * ws_.stiffness_deviation(i);
-      s_.middleRows(i * d_, d_) += c * g.middleRows(i * d_, d_);
-      ds_.middleRows(i * d_, d_) =
-          c * dg.middleRows(i * d_, d_) -
-          ws_.stiffness_deviation(i).asDiagonal() * g.middleRows(i * d_, d_);
-    }
-    return true;
-  }
-
- private:
-  // out[k] = (1/N) sum_r sym_r e^{i beta_r diffs_[k]} for every distinct difference.
-  void green_at_differences(const std::vector<cd>& sym, std::vector<cd>& out) {
-    const int dd = d_ * d_;
-    out.assign(diffs_.size() * dd, 0.0);
-    if (use_fft_) {
-      full_.resize(sym.size());
-      fft_->backward(sym.data(), full_.data());
-      for (std::size_t k = 0; k < diffs_.size(); ++k) {
-        for (int e = 0; e < dd; ++e) {
-          out[k * dd + e] = full_[static_cast<std::size_t>(diffs_[k]) * dd + e] / double(n_);
-        }
-      }
-      return;
-    }
-    for (std::size_t k = 0; k < diffs_.size(); ++k) {
-      const int step = diffs_[k];
-      int idx = 0;
-      cd* o = out.data() + k * dd;
-      for (int r = 0; r < n_; ++r) {
-        const cd w = twiddle_[idx];
-        const cd* sr = sym.data() + static_cast<std::size_t>(r) * dd;
-        for (int e = 0; e < dd; ++e) o[e] += sr[e] * w;
-        idx += step;
-        if (idx >= n_) idx -= n_;
-      }
-      for (int e = 0; e < dd; ++e) o[e] /= double(n_);
-    }
-  }
-
-  const WoodburySolver& ws_;
-  int n_, d_, m_;
-  std::vector<cd> poles_;
-  std::vector<std::pair<cd, int>> deflated_;
-  std::vector<int> diffs_;
-  std::vector<int> diff_index_;
-  bool use_fft_ = false;
-  std::unique_ptr<detail::FftEngine> fft_;
-  std::vector<cd> twiddle_, tinv_, dtinv_, g_, dg_, full_;
-  Eigen::MatrixXcd s_, ds_;
 };
 
 std::vector<TunedEigen> tuned_eigen(const WoodburySolver& ws) {
@@ -261,88 +126,124 @@ std::vector<std::vector<int>> clusters(const std::vector<TunedEigen>& t, double 
   return groups;
 }
 
-}  // namespace
-
-EigenResult eigen_secular(const BladeRow& row, const AeroTable& table,
-                          const SecularEigenOptions& options, SecularEigenSummary* summary) {
-  options.validate();
-  WoodburyOptions wo;
-  wo.reference = options.reference;
-  const WoodburySolver ws(row, table, wo);
-  const RowImpedance& model = ws.model();
-  const int n = model.blades(), d = model.dofs(), m = ws.mistuned_count();
-  const std::vector<int>& set = ws.mistuned();
-
-  const std::vector<TunedEigen> tuned = tuned_eigen(ws);
+// max_k |lambda_k|: the scale of the step tolerances and of the start jitter.
+double eigenvalue_scale(const std::vector<TunedEigen>& tuned) {
   double scale = 0.0;
   for (const auto& t : tuned) scale = std::max(scale, std::abs(t.lambda));
+  return scale;
+}
+
+// max_i ||dM_i|| + ||dK_i|| over the mistuned blades: the scale of the null-space rank test.
+double deviation_scale(const WoodburySolver& ws) {
   double dz_scale = 0.0;
-  for (int i = 0; i < m; ++i) {
+  for (int i = 0; i < ws.mistuned_count(); ++i) {
     dz_scale = std::max(dz_scale, ws.mass_deviation(i).norm() + ws.stiffness_deviation(i).norm());
   }
+  return dz_scale;
+}
 
-  // Persisting tuned modes: per cluster, the null space of [dM P^T X; dK P^T X].
-  struct Persisting {
-    cd lambda;
-    std::vector<int> members;
-    Eigen::MatrixXcd coefficients;  // k x p
-  };
+// A tuned eigenvalue that survives the mistuning exactly, with the combinations of its
+// cluster's tuned vectors that do.
+struct Persisting {
+  cd lambda;
+  std::vector<int> members;
+  Eigen::MatrixXcd coefficients;  // k x p
+};
+
+// The tuned spectrum split into the persisting modes (deflated from p exactly) and the starts
+// of the Aberth iteration for the others.
+struct TunedSplit {
   std::vector<Persisting> persisting;
   std::vector<std::pair<cd, int>> deflated;
   std::vector<cd> starts;
   int persisting_count = 0;
+};
+
+// Persisting tuned modes of one cluster (k members): the null space of [dM P^T X; dK P^T X],
+// k x p (empty when p = 0; every combination when the row is tuned).
+Eigen::MatrixXcd persisting_combinations(const WoodburySolver& ws,
+                                         const std::vector<TunedEigen>& tuned,
+                                         const std::vector<int>& group, double dz_scale) {
+  const int n = ws.model().blades(), d = ws.model().dofs(), m = ws.mistuned_count();
+  const std::vector<int>& set = ws.mistuned();
+  const int k = static_cast<int>(group.size());
+  if (m == 0) return Eigen::MatrixXcd::Identity(k, k);
+  Eigen::MatrixXcd b(2 * m * d, k);
+  for (int c = 0; c < k; ++c) {
+    const TunedEigen& t = tuned[group[c]];
+    for (int i = 0; i < m; ++i) {
+      const Eigen::VectorXcd x = t.v * dft_phase(set[i], t.r, n);
+      b.block(2 * i * d, c, d, 1) = ws.mass_deviation(i) * x;
+      b.block((2 * i + 1) * d, c, d, 1) = ws.stiffness_deviation(i).cwiseProduct(x);
+    }
+  }
+  const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(b, Eigen::ComputeFullV);
+  int rank = 0;
+  for (Eigen::Index j = 0; j < svd.singularValues().size(); ++j) {
+    if (svd.singularValues()(j) > 1e-12 * dz_scale) ++rank;
+  }
+  const int p = k - rank;
+  if (p <= 0) return Eigen::MatrixXcd();
+  return svd.matrixV().rightCols(p);
+}
+
+TunedSplit split_tuned(const WoodburySolver& ws, const std::vector<TunedEigen>& tuned,
+                       double scale) {
+  const double dz_scale = deviation_scale(ws);
+  TunedSplit out;
   for (const auto& group : clusters(tuned, 1e-13 * scale)) {
     const int k = static_cast<int>(group.size());
-    Eigen::MatrixXcd b(2 * m * d, k);
-    for (int c = 0; c < k; ++c) {
-      const TunedEigen& t = tuned[group[c]];
-      for (int i = 0; i < m; ++i) {
-        const Eigen::VectorXcd x = t.v * dft_phase(set[i], t.r, n);
-        b.block(2 * i * d, c, d, 1) = ws.mass_deviation(i) * x;
-        b.block((2 * i + 1) * d, c, d, 1) = ws.stiffness_deviation(i).cwiseProduct(x);
-      }
-    }
-    int p = 0;
-    Eigen::MatrixXcd null_space;
-    if (m == 0) {
-      p = k;
-      null_space = Eigen::MatrixXcd::Identity(k, k);
-    } else {
-      const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(b, Eigen::ComputeFullV);
-      int rank = 0;
-      for (Eigen::Index j = 0; j < svd.singularValues().size(); ++j) {
-        if (svd.singularValues()(j) > 1e-12 * dz_scale) ++rank;
-      }
-      p = k - rank;
-      if (p > 0) null_space = svd.matrixV().rightCols(p);
-    }
+    Eigen::MatrixXcd null_space = persisting_combinations(ws, tuned, group, dz_scale);
+    const int p = static_cast<int>(null_space.cols());
     if (p > 0) {
-      persisting.push_back({tuned[group[0]].lambda, group, null_space});
-      deflated.emplace_back(tuned[group[0]].lambda, p);
-      persisting_count += p;
+      out.persisting.push_back({tuned[group[0]].lambda, group, std::move(null_space)});
+      out.deflated.emplace_back(tuned[group[0]].lambda, p);
+      out.persisting_count += p;
     }
     for (int c = 0; c < k - p; ++c) {
       const TunedEigen& t = tuned[group[c]];
-      starts.push_back(t.lambda + t.first_order);
+      out.starts.push_back(t.lambda + t.first_order);
     }
   }
-
   // Distinct starting points: a deterministic tiny jitter (golden-angle spiral).
-  const int roots = static_cast<int>(starts.size());
+  const int roots = static_cast<int>(out.starts.size());
   for (int i = 0; i < roots; ++i) {
-    starts[i] += 1e-9 * scale * std::polar(1.0, 2.399963229728653 * i);
+    out.starts[i] += 1e-9 * scale * std::polar(1.0, 2.399963229728653 * i);
   }
+  return out;
+}
 
-  std::vector<cd> poles;
-  for (const auto& t : tuned) poles.push_back(t.lambda);
-  Secular sec(ws, poles, deflated);
-  std::vector<cd> z = starts;
+// The Aberth step of root i from h = p'/p at z[i]: Newton's correction with the repulsion of
+// every other current approximation.
+cd aberth_step(const std::vector<cd>& z, int i, cd h) {
+  const cd newton = 1.0 / h;
+  cd repulsion = 0.0;
+  for (int j = 0; j < static_cast<int>(z.size()); ++j) {
+    if (j != i) repulsion += 1.0 / (z[i] - z[j]);
+  }
+  return newton / (1.0 - newton * repulsion);
+}
+
+struct AberthOutcome {
+  std::vector<cd> roots;
+  int sweeps = 0;
+  bool converged = false;
+};
+
+// Ehrlich-Aberth sweeps (Gauss-Seidel order) from `starts` until every root has converged or
+// max_iterations, then one polishing sweep.
+AberthOutcome aberth_roots(detail::SecularFunction& sec, std::vector<cd> starts, double scale,
+                           const SecularEigenOptions& options) {
+  AberthOutcome out;
+  std::vector<cd>& z = out.roots;
+  z = std::move(starts);
+  const int roots = static_cast<int>(z.size());
   std::vector<bool> done(static_cast<std::size_t>(roots), false);
   std::vector<double> previous(static_cast<std::size_t>(roots),
                                std::numeric_limits<double>::infinity());
   const double tol = options.step_tolerance * scale;
-  int sweeps = 0;
   bool converged = roots == 0;
+  int sweeps = 0;
   for (; sweeps < options.max_iterations && !converged; ++sweeps) {
     converged = true;
     for (int i = 0; i < roots; ++i) {
@@ -353,12 +254,7 @@ EigenResult eigen_secular(const BladeRow& row, const AeroTable& table,
         converged = false;
         continue;
       }
-      const cd newton = 1.0 / h;
-      cd repulsion = 0.0;
-      for (int j = 0; j < roots; ++j) {
-        if (j != i) repulsion += 1.0 / (z[i] - z[j]);
-      }
-      const cd step = newton / (1.0 - newton * repulsion);
+      const cd step = aberth_step(z, i, h);
       if (std::isfinite(step.real()) && std::isfinite(step.imag())) z[i] -= step;
       const double size = std::abs(step);
       // Converged: below the tolerance, or at the rounding floor (a tiny step that no longer
@@ -376,18 +272,19 @@ EigenResult eigen_secular(const BladeRow& row, const AeroTable& table,
   for (int i = 0; i < roots && converged; ++i) {
     cd h;
     if (!sec.log_derivative(z[i], &h)) continue;
-    const cd newton = 1.0 / h;
-    cd repulsion = 0.0;
-    for (int j = 0; j < roots; ++j) {
-      if (j != i) repulsion += 1.0 / (z[i] - z[j]);
-    }
-    const cd step = newton / (1.0 - newton * repulsion);
+    const cd step = aberth_step(z, i, h);
     if (std::isfinite(step.real()) && std::isfinite(step.imag()) && std::abs(step) <= 1e3 * tol) {
       z[i] -= step;
     }
   }
+  out.sweeps = sweeps;
+  out.converged = converged;
+  return out;
+}
 
-  // Completeness: sum of all eigenvalues against trace(K^{-1}(M + A)).
+// Completeness: sum of all eigenvalues against trace(K^{-1}(M + A)), relative to sum |gamma|.
+double trace_error(const std::vector<cd>& z, const std::vector<std::pair<cd, int>>& deflated,
+                   const RowImpedance& model) {
   cd sum = 0.0;
   double abs_sum = 0.0;
   for (cd g : z) {
@@ -398,90 +295,153 @@ EigenResult eigen_secular(const BladeRow& row, const AeroTable& table,
     sum += static_cast<double>(count) * l;
     abs_sum += count * std::abs(l);
   }
-  const double trace_error = std::abs(sum - model.eigenvalue_sum()) / abs_sum;
+  return std::abs(sum - model.eigenvalue_sum()) / abs_sum;
+}
 
-  EigenResult result;
-  double max_residual = 0.0;
-  const double z_scale = [&] {
-    double a = 0.0;
-    for (int r = 0; r < n; ++r) a = std::max(a, model.aero().symbol_block(r).norm());
-    double b = 0.0;
-    for (int s = 0; s < n; ++s) {
-      b = std::max(b, model.blade(s).mass.norm() + scale * model.blade(s).stiffness.norm());
-    }
-    return a + b;
-  }();
-  auto add_mode = [&](cd gamma, const Eigen::VectorXcd& x) {
-    if (options.compute_modes) {
-      Eigen::VectorXcd zx(model.size());
-      model.apply(gamma, x, zx);
-      max_residual = std::max(max_residual, zx.norm() / (z_scale * x.norm()));
-      result.modes.push_back(detail::make_eigenmode(gamma, detail::unstack(x, n, model.dof()),
-                                                    detail::waves_of(x, n, model.dof())));
+// ||Z||_est of the mode residuals: max_r ||A_r|| + max_s (||M_s|| + scale ||K_s||).
+double impedance_scale(const RowImpedance& model, double scale) {
+  const int n = model.blades();
+  double a = 0.0;
+  for (int r = 0; r < n; ++r) a = std::max(a, model.aero().symbol_block(r).norm());
+  double b = 0.0;
+  for (int s = 0; s < n; ++s) {
+    b = std::max(b, model.blade(s).mass.norm() + scale * model.blade(s).stiffness.norm());
+  }
+  return a + b;
+}
+
+// The modes as they are found; with compute_modes each one's shape and residual
+// ||Z(gamma) X|| / (||Z||_est ||X||), otherwise the eigenvalue only.
+class ModeSink {
+ public:
+  ModeSink(const RowImpedance& model, bool compute_modes, double z_scale)
+      : model_(model), compute_modes_(compute_modes), z_scale_(z_scale) {}
+
+  void add(cd gamma, const Eigen::VectorXcd& x) {
+    const int n = model_.blades();
+    if (compute_modes_) {
+      Eigen::VectorXcd zx(model_.size());
+      model_.apply(gamma, x, zx);
+      max_residual_ = std::max(max_residual_, zx.norm() / (z_scale_ * x.norm()));
+      result_.modes.push_back(detail::make_eigenmode(gamma, detail::unstack(x, n, model_.dof()),
+                                                     detail::waves_of(x, n, model_.dof())));
     } else {
       Eigenmode mode;
       mode.gamma = gamma;
       mode.frequency = frequency_from_gamma(gamma);
       mode.dominant_r = -1;
-      result.modes.push_back(std::move(mode));
+      result_.modes.push_back(std::move(mode));
     }
-  };
-  for (const auto& p : persisting) {
+  }
+
+  EigenResult& result() { return result_; }
+  double max_residual() const { return max_residual_; }
+
+ private:
+  const RowImpedance& model_;
+  bool compute_modes_;
+  double z_scale_;
+  EigenResult result_;
+  double max_residual_ = 0.0;
+};
+
+// Column c of a persisting cluster's combinations as a row vector: X_s = sum_j c_j v_j
+// e^{i beta_{r_j} s} over the cluster's tuned members.
+Eigen::VectorXcd persisting_mode(const Persisting& p, Eigen::Index c,
+                                 const std::vector<TunedEigen>& tuned, const RowImpedance& model) {
+  const int n = model.blades(), d = model.dofs();
+  Eigen::VectorXcd x = Eigen::VectorXcd::Zero(model.size());
+  for (std::size_t j = 0; j < p.members.size(); ++j) {
+    const TunedEigen& t = tuned[p.members[j]];
+    for (int s = 0; s < n; ++s) {
+      x.segment(s * d, d) += p.coefficients(j, c) * t.v * dft_phase(s, t.r, n);
+    }
+  }
+  return x;
+}
+
+// The mode of a secular root gamma: S(gamma) w = 0, X = T^{-1} P w.
+Eigen::VectorXcd secular_mode(detail::SecularFunction& sec, const WoodburySolver& ws,
+                              const detail::GreenPlans& plans, cd gamma) {
+  const RowImpedance& model = ws.model();
+  const int d = model.dofs(), m = ws.mistuned_count();
+  const std::vector<int>& set = ws.mistuned();
+  sec.evaluate(gamma);
+  // Null vector of the (numerically singular) S by inverse iteration, until ||S w|| is
+  // at the rounding level of ||S|| (at most 8 steps; the SVD if the LU breaks down).
+  const Eigen::MatrixXcd& s_mat = sec.s();
+  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(s_mat);
+  const double s_norm = s_mat.norm();
+  Eigen::VectorXcd w = Eigen::VectorXcd::Ones(m * d).normalized();
+  for (int it = 0; it < 8; ++it) {
+    w = lu.solve(w);
+    if (!w.allFinite() || w.norm() == 0.0) {
+      const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(s_mat, Eigen::ComputeFullV);
+      w = svd.matrixV().col(svd.matrixV().cols() - 1);
+      break;
+    }
+    w.normalize();
+    if ((s_mat * w).norm() <= 8 * std::numeric_limits<double>::epsilon() * s_norm) break;
+  }
+  Eigen::VectorXcd pw = Eigen::VectorXcd::Zero(model.size());
+  for (int j = 0; j < m; ++j) pw.segment(set[j] * d, d) = w.segment(j * d, d);
+  detail::TunedGreen green(ws.tuned(), plans);
+  green.evaluate(gamma, false);
+  Eigen::VectorXcd x(model.size());
+  green.apply_inverse(pw.data(), x.data());
+  return x;
+}
+
+}  // namespace
+
+EigenResult eigen_secular(const BladeRow& row, const AeroTable& table,
+                          const SecularEigenOptions& options, SecularEigenSummary* summary) {
+  options.validate();
+  WoodburyOptions wo;
+  wo.reference = options.reference;
+  const WoodburySolver ws(row, table, wo);
+  const RowImpedance& model = ws.model();
+  const int n = model.blades(), d = model.dofs();
+
+  const std::vector<TunedEigen> tuned = tuned_eigen(ws);
+  const double scale = eigenvalue_scale(tuned);
+  const TunedSplit split = split_tuned(ws, tuned, scale);
+
+  std::vector<cd> poles;
+  for (const auto& t : tuned) poles.push_back(t.lambda);
+  detail::SecularFunction sec(ws, poles, split.deflated);
+  const AberthOutcome aberth = aberth_roots(sec, split.starts, scale, options);
+  const std::vector<cd>& z = aberth.roots;
+  const double trace_err = trace_error(z, split.deflated, model);
+
+  ModeSink sink(model, options.compute_modes, impedance_scale(model, scale));
+  for (const auto& p : split.persisting) {
     for (Eigen::Index c = 0; c < p.coefficients.cols(); ++c) {
-      Eigen::VectorXcd x = Eigen::VectorXcd::Zero(options.compute_modes ? model.size() : 0);
       if (options.compute_modes) {
-        for (std::size_t j = 0; j < p.members.size(); ++j) {
-          const TunedEigen& t = tuned[p.members[j]];
-          for (int s = 0; s < n; ++s) {
-            x.segment(s * d, d) += p.coefficients(j, c) * t.v * dft_phase(s, t.r, n);
-          }
-        }
+        sink.add(p.lambda, persisting_mode(p, c, tuned, model));
+      } else {
+        sink.add(p.lambda, Eigen::VectorXcd());
       }
-      add_mode(p.lambda, x);
     }
   }
   const detail::GreenPlans plans(n, d);
-  for (int i = 0; i < roots; ++i) {
+  for (std::size_t i = 0; i < z.size(); ++i) {
     Eigen::VectorXcd x;
-    if (options.compute_modes) {
-      // S(gamma) w = 0, X = T^{-1} P w.
-      sec.evaluate(z[i]);
-      // Null vector of the (numerically singular) S by inverse iteration, until ||S w|| is
-      // at the rounding level of ||S|| (at most 8 steps; the SVD if the LU breaks down).
-      const Eigen::MatrixXcd& s_mat = sec.s();
-      const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(s_mat);
-      const double s_norm = s_mat.norm();
-      Eigen::VectorXcd w = Eigen::VectorXcd::Ones(m * d).normalized();
-      for (int it = 0; it < 8; ++it) {
-        w = lu.solve(w);
-        if (!w.allFinite() || w.norm() == 0.0) {
-          const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(s_mat, Eigen::ComputeFullV);
-          w = svd.matrixV().col(svd.matrixV().cols() - 1);
-          break;
-        }
-        w.normalize();
-        if ((s_mat * w).norm() <= 8 * std::numeric_limits<double>::epsilon() * s_norm) break;
-      }
-      Eigen::VectorXcd pw = Eigen::VectorXcd::Zero(model.size());
-      for (int j = 0; j < m; ++j) pw.segment(set[j] * d, d) = w.segment(j * d, d);
-      detail::TunedGreen green(ws.tuned(), plans);
-      green.evaluate(z[i], false);
-      x.resize(model.size());
-      green.apply_inverse(pw.data(), x.data());
-    }
-    add_mode(z[i], x);
+    if (options.compute_modes) x = secular_mode(sec, ws, plans, z[i]);
+    sink.add(z[i], x);
   }
+  EigenResult result = std::move(sink.result());
   detail::sort_least_stable_first(result.modes);
 
   if (summary != nullptr) {
-    summary->converged = converged;
-    summary->iterations = sweeps;
+    summary->converged = aberth.converged;
+    summary->iterations = aberth.sweeps;
     summary->roots = n * d;
-    summary->persisting = persisting_count;
-    summary->mistuned_blades = m;
-    summary->trace_error = trace_error;
-    summary->complete = converged && trace_error <= options.trace_tolerance;
-    summary->max_residual = max_residual;
+    summary->persisting = split.persisting_count;
+    summary->mistuned_blades = ws.mistuned_count();
+    summary->trace_error = trace_err;
+    summary->complete = aberth.converged && trace_err <= options.trace_tolerance;
+    summary->max_residual = sink.max_residual();
   }
   return result;
 }
