@@ -170,31 +170,20 @@ void remove_quietly(const std::string& path) {
   fs::remove_all(path, ec);
 }
 
-}  // namespace
-
-int run_run(const std::vector<std::string>& args, std::ostream& out) {
-  PositionalArgs p = make_parser();
-  p.parse(args);
-  if (p.help_requested()) {
-    p.print_help(out);
-    return kExitOk;
-  }
-  const std::string case_path = p.positional().front();
-  const Case c = read_case(case_path);  // CaseError: exit 2, nothing written
-
+// DIR: -o, else the case file's name with .out; it must name the result directory itself.
+fs::path output_target(const PositionalArgs& p, const std::string& case_path) {
   const fs::path target =
       p.has("--output") ? fs::path(p.value("--output")) : fs::path(default_output(case_path));
   if (target.filename().empty() || target.filename() == "." || target.filename() == "..")
     throw UsageError("bladerow run: -o " + target.string() +
                      ": name the result directory itself (e.g. -o out/fig13)");
-  const bool force = p.has("--force");
-  std::error_code ec;
-  const bool exists = fs::exists(fs::symlink_status(target, ec));
-  if (exists && !force)
-    throw UsageError("bladerow run: " + target.string() +
-                     " already exists (use --force to replace it, or -o another directory)");
-  if (exists) check_replaceable(target, c);
+  return target;
+}
 
+// The nearest existing ancestor of DIR, checked: what lies between it and DIR is missing (not
+// a file), and it is a directory this process can write in.
+fs::path writable_base(const fs::path& target) {
+  std::error_code ec;
   const fs::path base = existing_ancestor(target);
   for (fs::path d = target.parent_path(); !d.empty() && d != base; d = d.parent_path()) {
     if (fs::exists(fs::symlink_status(d, ec)) || d == d.parent_path()) {
@@ -208,6 +197,122 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   if (access(base.c_str(), W_OK | X_OK) != 0)
     throw UsageError("bladerow run: -o " + target.string() + ": cannot write in " + base.string() +
                      " (" + std::strerror(errno) + ")");
+  return base;
+}
+
+// Every run of the case into tmp (a variant's run into its sub-folder) and results.json;
+// returns the seconds since t0 that results.json records.
+double write_results(const std::vector<std::string>& args, const std::string& case_path,
+                     const Case& c, const std::string& tmp, bool quiet,
+                     std::chrono::steady_clock::time_point t0) {
+  Progress progress(quiet, estimate_units(c));
+  JsonWriter j;
+  j.begin_object();
+  j.value("format", "bladerow-results").value("format_version", 1);
+  j.value("bladerow_version", bladerow::version());
+  j.value("created_utc", now_utc());
+  std::string command = "bladerow run";
+  for (const std::string& a : args) command += " " + a;
+  j.value("command", command);
+  j.begin_object("case");
+  j.value("file", fs::absolute(case_path).lexically_normal().string());
+  j.value("title", c.title).value("description", c.description);
+  j.value("variants", c.has_variants);
+  j.value("text", c.text);
+  j.end_object();
+  j.begin_object("flutter_backend");
+  j.value("name", FlutterEngine::backend_name())
+      .value("description", FlutterEngine::backend_description());
+  j.end_object();
+  describe_conventions(j);
+  describe_tables(j);
+  j.begin_array("runs");
+  for (const RunSpec& run : c.runs) {
+    const std::string dir = run.name.empty() ? tmp : tmp + "/" + run.name;
+    if (!run.name.empty()) fs::create_directory(dir);
+    run_one(c, run, dir, progress, j);
+  }
+  j.end_array();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  j.value("seconds", seconds);
+  j.end_object();
+  write_text(tmp + "/results.json", j.str());
+  progress.finish();
+  return seconds;
+}
+
+// The missing parents of DIR, outermost first, each recorded in `created` (before any is made,
+// so that a failure removes them all again).
+void create_missing_parents(const fs::path& target, std::vector<fs::path>& created) {
+  std::error_code ec;
+  for (fs::path d = target.parent_path(); !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
+    created.insert(created.begin(), d);
+    if (d == d.parent_path()) break;
+  }
+  for (const fs::path& d : created) {
+    if (!fs::create_directory(d, ec) && ec)
+      throw std::runtime_error("cannot create " + d.string() + ": " + ec.message());
+  }
+}
+
+// tmp renamed to DIR: the old result (if `exists`) aside first, the new one in (never over
+// something that appeared meanwhile), the old one removed; on failure the old one is put back
+// where it can be.
+void move_into_place(const std::string& tmp, const fs::path& target, const fs::path& base,
+                     bool exists) {
+  std::string old;
+  if (exists) {
+    old = make_temp_dir(base, target);
+    fs::remove(old);
+    if (::rename(target.c_str(), old.c_str()) != 0) {
+      if (errno != ENOENT)  // ENOENT: another run moved it away first
+        throw std::runtime_error("cannot move the old " + target.string() +
+                                 " aside: " + std::strerror(errno) + " (left in place)");
+      old.clear();
+    }
+  }
+  if (!rename_no_replace(tmp, target.string())) {
+    const int err = errno;
+    const bool taken = err == EEXIST || err == ENOTEMPTY;
+    std::string kept;
+    if (!old.empty() && !rename_no_replace(old, target.string())) {
+      if (errno == EEXIST || errno == ENOTEMPTY)
+        remove_quietly(old);  // superseded by the other run's result
+      else
+        kept = " (the previous result is in " + old + ")";
+    }
+    if (taken)
+      throw std::runtime_error(target.string() +
+                               " was written by another run at the same time (its result is "
+                               "kept; this run's results were discarded)");
+    throw std::runtime_error("cannot rename the results to " + target.string() + ": " +
+                             std::strerror(err) + kept);
+  }
+  if (!old.empty()) remove_quietly(old);
+}
+
+}  // namespace
+
+int run_run(const std::vector<std::string>& args, std::ostream& out) {
+  PositionalArgs p = make_parser();
+  p.parse(args);
+  if (p.help_requested()) {
+    p.print_help(out);
+    return kExitOk;
+  }
+  const std::string case_path = p.positional().front();
+  const Case c = read_case(case_path);  // CaseError: exit 2, nothing written
+
+  const fs::path target = output_target(p, case_path);
+  const bool force = p.has("--force");
+  std::error_code ec;
+  const bool exists = fs::exists(fs::symlink_status(target, ec));
+  if (exists && !force)
+    throw UsageError("bladerow run: " + target.string() +
+                     " already exists (use --force to replace it, or -o another directory)");
+  if (exists) check_replaceable(target, c);
+  const fs::path base = writable_base(target);
 
   install_interrupt_handlers();
   const std::string tmp = make_temp_dir(base, target);
@@ -220,80 +325,12 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    Progress progress(p.has("--quiet"), estimate_units(c));
-    JsonWriter j;
-    j.begin_object();
-    j.value("format", "bladerow-results").value("format_version", 1);
-    j.value("bladerow_version", bladerow::version());
-    j.value("created_utc", now_utc());
-    std::string command = "bladerow run";
-    for (const std::string& a : args) command += " " + a;
-    j.value("command", command);
-    j.begin_object("case");
-    j.value("file", fs::absolute(case_path).lexically_normal().string());
-    j.value("title", c.title).value("description", c.description);
-    j.value("variants", c.has_variants);
-    j.value("text", c.text);
-    j.end_object();
-    j.begin_object("flutter_backend");
-    j.value("name", FlutterEngine::backend_name())
-        .value("description", FlutterEngine::backend_description());
-    j.end_object();
-    describe_conventions(j);
-    describe_tables(j);
-    j.begin_array("runs");
-    for (const RunSpec& run : c.runs) {
-      const std::string dir = run.name.empty() ? tmp : tmp + "/" + run.name;
-      if (!run.name.empty()) fs::create_directory(dir);
-      run_one(c, run, dir, progress, j);
-    }
-    j.end_array();
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    j.value("seconds", seconds);
-    j.end_object();
-    write_text(tmp + "/results.json", j.str());
-    progress.finish();
+    const double seconds = write_results(args, case_path, c, tmp, p.has("--quiet"), t0);
 
     // Into place: the missing parents now, the old result aside, the new one in (never over
     // something that appeared meanwhile), the old one removed.
-    for (fs::path d = target.parent_path(); !d.empty() && !fs::exists(d, ec); d = d.parent_path()) {
-      created.insert(created.begin(), d);
-      if (d == d.parent_path()) break;
-    }
-    for (const fs::path& d : created) {
-      if (!fs::create_directory(d, ec) && ec)
-        throw std::runtime_error("cannot create " + d.string() + ": " + ec.message());
-    }
-    std::string old;
-    if (exists) {
-      old = make_temp_dir(base, target);
-      fs::remove(old);
-      if (::rename(target.c_str(), old.c_str()) != 0) {
-        if (errno != ENOENT)  // ENOENT: another run moved it away first
-          throw std::runtime_error("cannot move the old " + target.string() +
-                                   " aside: " + std::strerror(errno) + " (left in place)");
-        old.clear();
-      }
-    }
-    if (!rename_no_replace(tmp, target.string())) {
-      const int err = errno;
-      const bool taken = err == EEXIST || err == ENOTEMPTY;
-      std::string kept;
-      if (!old.empty() && !rename_no_replace(old, target.string())) {
-        if (errno == EEXIST || errno == ENOTEMPTY)
-          remove_quietly(old);  // superseded by the other run's result
-        else
-          kept = " (the previous result is in " + old + ")";
-      }
-      if (taken)
-        throw std::runtime_error(target.string() +
-                                 " was written by another run at the same time (its result is "
-                                 "kept; this run's results were discarded)");
-      throw std::runtime_error("cannot rename the results to " + target.string() + ": " +
-                               std::strerror(err) + kept);
-    }
-    if (!old.empty()) remove_quietly(old);
+    create_missing_parents(target, created);
+    move_into_place(tmp, target, base, exists);
 
     out << "bladerow run: " << case_path << " -> " << target.string() << " (" << c.runs.size()
         << (c.runs.size() == 1 ? " run, " : " runs, ");
