@@ -28,7 +28,7 @@ ResponsePeak dense_peak(const BladeRow& row, const AeroTable& table, int R, doub
   const AeroelasticSystem sys = assemble_system(row, table, Formulation::EMatrix);
   PeakSearchOptions o;
   o.dof = amplitude_dof(row.dof);
-  o.grid_points = 3001;
+  o.grid_points = 2001;
   o.refined_candidates = 8;
   o.tolerance = 1e-13;
   return find_response_peak(
@@ -49,11 +49,13 @@ TEST(SampleQuantities, BandPeakEqualsTheDenseEMatrixPeak) {
     const BladeRow tuned = make_tuned_row(n, rotor12_blade(0.005), c.dof);
     const BladeRow row = sample_row(tuned, m, 0.02, sample_seed(8, 1));
     FrequencyBand band{c.lo, c.hi, 101};
+    std::vector<ResponsePeak> refs;  // the reference once per engine order, for both backends
+    for (int R = 0; R < n; ++R) refs.push_back(dense_peak(row, table, R, c.lo, c.hi));
     for (const SpectrumBackend backend : {SpectrumBackend::Lapack, SpectrumBackend::Eigen}) {
       const RowSpectrum sp = row_spectrum(row, table, 1.2, backend, true);
       for (int R = 0; R < n; ++R) {
         const BandPeak p = band_peak(sp, {R, 1.0}, band);
-        const ResponsePeak ref = dense_peak(row, table, R, c.lo, c.hi);
+        const ResponsePeak& ref = refs[static_cast<std::size_t>(R)];
         EXPECT_NEAR(p.amplitude / ref.amplitude, 1.0, 1e-10)
             << ToString(c.dof) << " R = " << R << " " << ToString(backend);
         EXPECT_EQ(p.blade, ref.blade);
@@ -62,7 +64,15 @@ TEST(SampleQuantities, BandPeakEqualsTheDenseEMatrixPeak) {
         const ForcedResponse at = response_e_matrix(row, table, {R, 1.0}, p.omega_ratio);
         const int col = c.dof == DofModel::BendingOnly ? 0 : 1;
         EXPECT_NEAR(at.blades.col(col).cwiseAbs().maxCoeff() / p.amplitude, 1.0, 1e-12);
-        EXPECT_LT(p.modal_difference, 1e-10);
+        EXPECT_LT(p.residual, 1e-13);  // ~ N d eps
+        EXPECT_TRUE(std::isnan(p.modal_difference));
+        // The dense check: the LU's amplitude at the same peak.
+        BandPeakOptions checked;
+        checked.dense_check = true;
+        const BandPeak d = band_peak(sp, {R, 1.0}, band, checked);
+        EXPECT_EQ(d.omega_ratio, p.omega_ratio);
+        EXPECT_LT(d.modal_difference, 1e-12);
+        EXPECT_NEAR(d.amplitude / p.amplitude, 1.0, 1e-12);
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,30 @@ struct ModalForm {
   Eigen::VectorXcd lambda;  // N d
   mutable Eigen::VectorXcd q, a;
   mutable int evaluations = 0;
+
+  /// max_s |u_s| at each w[i], in blocks of 64 frequencies (one matrix product each).
+  void amplitudes(const std::vector<double>& w, std::vector<double>& value,
+                  std::vector<int>& blade) const {
+    constexpr std::size_t kBlock = 64;
+    value.resize(w.size());
+    blade.resize(w.size());
+    Eigen::MatrixXcd qs, as;
+    for (std::size_t first = 0; first < w.size(); first += kBlock) {
+      const std::size_t count = std::min(kBlock, w.size() - first);
+      qs.resize(lambda.size(), static_cast<Eigen::Index>(count));
+      for (std::size_t i = 0; i < count; ++i) {
+        const std::complex<double> g = gamma_from_omega_ratio(w[first + i]);
+        qs.col(static_cast<Eigen::Index>(i)) = (lambda.array() - g).inverse().matrix();
+      }
+      as.noalias() = this->w * qs;
+      for (std::size_t i = 0; i < count; ++i) {
+        Eigen::Index s = 0;
+        value[first + i] = as.col(static_cast<Eigen::Index>(i)).cwiseAbs().maxCoeff(&s);
+        blade[first + i] = static_cast<int>(s);
+      }
+    }
+    evaluations += static_cast<int>(w.size());
+  }
 
   double amplitude(double omega, int* blade) const {
     const std::complex<double> g = gamma_from_omega_ratio(omega);
@@ -39,8 +64,7 @@ ModalForm modal_form(const RowSpectrum& sp, const WakeExcitation& e, ResponseDof
   if (sp.vectors.size() == 0) {
     throw std::invalid_argument("band_peak: the spectrum has no eigenvectors (vectors = false)");
   }
-  const Eigen::VectorXcd rhs = sp.system.wake_rhs.col(e.engine_order) * e.amplitude;
-  const Eigen::VectorXcd c = Eigen::PartialPivLU<Eigen::MatrixXcd>(sp.vectors).solve(rhs);
+  const Eigen::VectorXcd c = sp.modal_wake.col(e.engine_order) * e.amplitude;
   // Row of the DOF in blade s's block: Coupled (h, alpha), single-DOF rows one entry.
   const int offset = (sp.system.dof == DofModel::Coupled && dof == ResponseDof::Torsion) ? 1 : 0;
   ModalForm m;
@@ -49,6 +73,20 @@ ModalForm modal_form(const RowSpectrum& sp, const WakeExcitation& e, ResponseDof
   m.w = m.w * c.asDiagonal();
   m.lambda = sp.gamma;
   return m;
+}
+
+/// Step 4: ||(H - gamma I) u - wake|| / (||H - gamma I||_F ||u|| + ||wake||), u modal.
+double modal_residual(const RowSpectrum& sp, const WakeExcitation& e, double omega) {
+  const std::complex<double> g = gamma_from_omega_ratio(omega);
+  const Eigen::VectorXcd rhs = sp.system.wake_rhs.col(e.engine_order) * e.amplitude;
+  const Eigen::VectorXcd q = (sp.gamma.array() - g).inverse().matrix();
+  const Eigen::VectorXcd u =
+      sp.vectors * (sp.modal_wake.col(e.engine_order).cwiseProduct(q) * e.amplitude);
+  const Eigen::MatrixXcd& h = sp.system.op.dense();
+  const Eigen::VectorXcd r = h * u - g * u - rhs;
+  Eigen::MatrixXcd shifted = h;
+  shifted.diagonal().array() -= g;
+  return r.norm() / (shifted.norm() * u.norm() + rhs.norm());
 }
 
 std::vector<double> grid(const FrequencyBand& band, const RowSpectrum& sp, bool refine) {
@@ -124,11 +162,11 @@ BandPeak band_peak(const RowSpectrum& sp, const WakeExcitation& e, const Frequen
   const ResponseDof dof = amplitude_dof(sp.system.dof);
   const ModalForm m = modal_form(sp, e, dof);
   const std::vector<double> w = grid(band, sp, options.refine_resonances);
+  std::vector<double> values;
+  std::vector<int> blades;
+  m.amplitudes(w, values, blades);
   std::vector<Point> curve(w.size());
-  for (std::size_t i = 0; i < w.size(); ++i) {
-    curve[i].omega = w[i];
-    curve[i].amplitude = m.amplitude(w[i], &curve[i].blade);
-  }
+  for (std::size_t i = 0; i < w.size(); ++i) curve[i] = Point{w[i], values[i], blades[i]};
   std::vector<std::size_t> maxima;
   for (std::size_t i = 0; i < curve.size(); ++i) {
     const bool left = i == 0 || curve[i].amplitude >= curve[i - 1].amplitude;
@@ -152,18 +190,22 @@ BandPeak band_peak(const RowSpectrum& sp, const WakeExcitation& e, const Frequen
     const Point p = golden_section(m, a, b, options.tolerance);
     if (p.amplitude > best.amplitude) best = p;
   }
-  // Step 4: the dense LU at the peak.
-  const ForcedResponse direct = solve_response(sp.system, e, best.omega);
-  const int column = dof == ResponseDof::Bending ? 0 : 1;
   BandPeak out;
   out.engine_order = e.engine_order;
   out.dof = dof;
   out.omega_ratio = best.omega;
-  Eigen::Index s = 0;
-  out.amplitude = direct.blades.col(column).cwiseAbs().maxCoeff(&s);
-  out.blade = static_cast<int>(s);
-  out.modal_difference = std::abs(best.amplitude - out.amplitude) / out.amplitude;
+  out.amplitude = best.amplitude;
+  out.blade = best.blade;
   out.evaluations = m.evaluations;
+  out.residual = modal_residual(sp, e, best.omega);
+  out.modal_difference = std::numeric_limits<double>::quiet_NaN();
+  if (options.dense_check) {
+    const ForcedResponse direct = solve_response(sp.system, e, best.omega);
+    Eigen::Index s = 0;
+    out.amplitude = direct.blades.col(dof == ResponseDof::Bending ? 0 : 1).cwiseAbs().maxCoeff(&s);
+    out.blade = static_cast<int>(s);
+    out.modal_difference = std::abs(best.amplitude - out.amplitude) / out.amplitude;
+  }
   return out;
 }
 

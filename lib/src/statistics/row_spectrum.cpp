@@ -1,6 +1,7 @@
 #include "bladerow/statistics/row_spectrum.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <stdexcept>
 
 #include "linalg/dense_eigen.hpp"
@@ -19,7 +20,7 @@ SpectrumBackend SpectrumBackendFromString(const std::string& name) {
 
 RowSpectrum row_spectrum(const BladeRow& row, const AeroTable& table, double k,
                          SpectrumBackend backend, bool vectors) {
-  RowSpectrum out{assemble_system(row, table, Formulation::Physical), k, {}, {}};
+  RowSpectrum out{assemble_system(row, table, Formulation::Physical), k, {}, {}, {}};
   const Eigen::MatrixXcd& h = out.system.op.dense();
   if (backend == SpectrumBackend::Lapack) {
     detail::DenseEigenDecomposition d = detail::dense_eigen(
@@ -33,6 +34,9 @@ RowSpectrum row_spectrum(const BladeRow& row, const AeroTable& table, double k,
     }
     out.gamma = es.eigenvalues();
     if (vectors) out.vectors = es.eigenvectors();
+  }
+  if (vectors) {
+    out.modal_wake = Eigen::PartialPivLU<Eigen::MatrixXcd>(out.vectors).solve(out.system.wake_rhs);
   }
   return out;
 }

@@ -8,7 +8,8 @@
 //
 // Method (mirrors the app's [response], apps/response_grid.*):
 //  1. Modal form: u(gamma) = sum_j v_j c_j / (gamma_j - gamma), V c = wake_rhs (exact at
-//     fixed k; one LU of V), so one frequency costs N x (N d) complex products.
+//     fixed k; RowSpectrum::modal_wake, one LU of V for every engine order), so one frequency
+//     costs N x (N d) complex products (grids: 64 frequencies per matrix product).
 //  2. Grid: band.ratios() (uniform) plus, with refine_resonances, nu_j + t |mu_j| for
 //     t in {0, +-1/2, +-2} around every eigenvalue whose resonance nu_j lies in the band (the
 //     undamped peaks are only ~|mu_j| wide: ~1e-4 of omega0 for Rotor 12).
@@ -20,9 +21,12 @@
 //     a few per cent of each other. Near a peak of half-width w the amplitude falls by
 //     ~delta^2 / (2 w^2) at a distance delta, so the default tolerance 1e-10 costs ~5e-13 of the
 //     amplitude for Rotor 12's undamped peaks (w ~ 1e-4); set it lower for narrower ones.
-//  4. Check: the amplitude at the peak is recomputed by a dense LU of (H - gamma I)
-//     (solve_response) and that value is returned; modal_difference is the relative difference
-//     to the modal value (a large one flags ill-conditioned eigenvectors).
+//  4. Check at the peak: the backward residual of the modal solution,
+//       residual = ||(H - gamma I) u - wake|| / (||H - gamma I||_F ||u|| + ||wake||)
+//     (O((N d)^2); the guarantee of a backward-stable LU, measured a posteriori: a large one
+//     flags ill-conditioned eigenvectors). With dense_check the amplitude is recomputed by a
+//     dense LU of (H - gamma I) (solve_response, one O((N d)^3) factorisation per engine order)
+//     and that value is returned, with its relative difference to the modal one.
 #include <vector>
 
 #include "bladerow/problem.hpp"
@@ -35,6 +39,7 @@ namespace bladerow {
 struct BandPeakOptions {
   bool refine_resonances = true;  ///< step 2's points around the resonances
   int refined_candidates = 8;     ///< step 3; >= 0 (0: every local maximum)
+  bool dense_check = false;       ///< step 4's dense LU at the peak
   double tolerance = 1e-10;       ///< golden-section bracket, relative to omega, > 0 (see 3.)
 
   /// Throws std::invalid_argument naming the field.
@@ -45,9 +50,10 @@ struct BandPeak {
   int engine_order = 0;
   ResponseDof dof = ResponseDof::Torsion;
   double omega_ratio = 0.0;       ///< where the peak is
-  double amplitude = 0.0;         ///< max_s of the DOF's |amplitude| there (dense LU)
+  double amplitude = 0.0;         ///< max_s of the DOF's |amplitude| there
   int blade = 0;                  ///< the blade that attains it
-  double modal_difference = 0.0;  ///< |modal - dense| / dense at the peak
+  double residual = 0.0;          ///< step 4's backward residual of the modal solution
+  double modal_difference = 0.0;  ///< |modal - dense| / dense (dense_check; else NaN)
   int evaluations = 0;            ///< modal evaluations (grid + refinement)
 };
 

@@ -36,6 +36,9 @@ struct RowSpectrum {
   double k = 0.0;            ///< the table's reduced frequency (as given by the caller)
   Eigen::VectorXcd gamma;    ///< every eigenvalue of H, in the backend's order
   Eigen::MatrixXcd vectors;  ///< right eigenvectors (columns, unit 2-norm); empty without
+  /// With vectors: V^{-1} wake_rhs (one LU of V), the modal coordinates of every engine
+  /// order's unit wake (band_peak.hpp); empty without.
+  Eigen::MatrixXcd modal_wake;
 };
 
 /// Assembles and decomposes. Throws std::invalid_argument for an invalid row / table,
