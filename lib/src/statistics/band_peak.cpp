@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bladerow/operators/singular_system_error.hpp"
 #include "bladerow/solvers/complex_frequency.hpp"
 #include "bladerow/solvers/forced_response.hpp"
 #include "structure/validation.hpp"
@@ -172,6 +173,10 @@ BandPeak band_peak(const RowSpectrum& sp, const WakeExcitation& e, const Frequen
     const bool left = i == 0 || curve[i].amplitude >= curve[i - 1].amplitude;
     const bool right = i + 1 == curve.size() || curve[i].amplitude >= curve[i + 1].amplitude;
     if (left && right) maxima.push_back(i);
+  }
+  if (maxima.empty()) {  // every comparison failed: NaN amplitudes
+    throw SingularSystemError(
+        "band_peak: the modal response is not finite on the grid (an undamped resonance)");
   }
   // Largest first; ties by frequency, so the order never depends on the sort's stability.
   std::sort(maxima.begin(), maxima.end(), [&](std::size_t a, std::size_t b) {
