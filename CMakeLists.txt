@@ -19,8 +19,13 @@ list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 add_library(bladerow_warnings INTERFACE)
 target_compile_options(bladerow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
+# UBSan without its `null` and `alignment` checks: ASan already traps a null dereference
+# (SEGV report), and those two checks on every reference binding of Eigen's templates tripled
+# the compile time of the sanitizer build (lib/src/fast/least_stable_eigen.cpp: 75 s -> 26 s;
+# ASan alone 23 s), which CI's 30 minutes could no longer hold. Every other UBSan check stays.
 if(BLADEROW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
+                      -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
