@@ -118,18 +118,9 @@ BladeRow sweep_row(const RunSpec& run, SweepParameter parameter, double value) {
     case SweepParameter::OmegaH:
       blade.omega_h = value * run.omega0.value_or(run.blade.omega_alpha);
       break;
-    case SweepParameter::ElasticAxis: {
-      const double x_new = blade.x_alpha + blade.a - value;
-      const double r2 =
-          blade.r_alpha * blade.r_alpha - blade.x_alpha * blade.x_alpha + x_new * x_new;
-      if (!(r2 > 0.0))
-        throw std::invalid_argument("elastic axis " + std::to_string(value) +
-                                    " gives a non-positive r_alpha^2");
-      blade.r_alpha = std::sqrt(r2);
-      blade.x_alpha = x_new;
-      blade.a = value;
+    case SweepParameter::ElasticAxis:
+      blade = move_elastic_axis(blade, value);  // c.g. and inertia about it kept
       break;
-    }
   }
   return build_row(run, blade);
 }

@@ -161,8 +161,9 @@ int swept_mistuning_index(const RunSpec& run);
 ///    blade's omega_alpha);
 ///  * elastic-axis: the tuned blade's axis a = value with the c.g. (a + x_alpha) and the radius
 ///    of gyration about the c.g. fixed: x_alpha' = x_alpha + a - value,
-///    r_alpha'^2 = r_alpha^2 - x_alpha^2 + x_alpha'^2 (parallel axes; the rule of
-///    flutter_sweep.hpp's move_elastic_axis: Rotor 12's 0.5774 at a = 0 is 0.7638 at +-0.5).
+///    r_alpha'^2 = r_alpha^2 - x_alpha^2 + x_alpha'^2 (parallel axes: the library's
+///    structure/blade_properties.hpp move_elastic_axis; Rotor 12's 0.5774 at a = 0 is 0.7638 at
+///    +-0.5).
 /// The mistunings are then applied as in build_row. Throws std::invalid_argument for a row the
 /// library rejects.
 BladeRow sweep_row(const RunSpec& run, SweepParameter parameter, double value);

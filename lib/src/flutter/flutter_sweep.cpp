@@ -45,18 +45,6 @@ SweptParameter SweptParameterFromString(const std::string& name) {
                               "bending-frequency");
 }
 
-BladeProperties move_elastic_axis(const BladeProperties& blade, double a) {
-  detail::require_finite("move_elastic_axis: ", "a", a);
-  BladeProperties out = blade;
-  const double x_new = blade.x_alpha + blade.a - a;  // c.g. at a + x_alpha stays put
-  const double r2_cg = blade.r_alpha * blade.r_alpha - blade.x_alpha * blade.x_alpha;
-  out.a = a;
-  out.x_alpha = x_new;
-  out.r_alpha = std::sqrt(r2_cg + x_new * x_new);
-  out.validate();
-  return out;
-}
-
 RowFactory parameter_row_factory(const BladeRow& base, SweptParameter parameter) {
   base.validate();
   switch (parameter) {

@@ -1,5 +1,7 @@
 #include "bladerow/structure/blade_properties.hpp"
 
+#include <cmath>
+
 #include "structure/validation.hpp"
 
 namespace bladerow {
@@ -28,6 +30,18 @@ bool operator==(const BladeProperties& lhs, const BladeProperties& rhs) {
   return lhs.mu == rhs.mu && lhs.r_alpha == rhs.r_alpha && lhs.x_alpha == rhs.x_alpha &&
          lhs.a == rhs.a && lhs.omega_h == rhs.omega_h && lhs.omega_alpha == rhs.omega_alpha &&
          lhs.zeta_h == rhs.zeta_h && lhs.zeta_alpha == rhs.zeta_alpha;
+}
+
+BladeProperties move_elastic_axis(const BladeProperties& blade, double a) {
+  detail::require_finite("move_elastic_axis: ", "a", a);
+  BladeProperties out = blade;
+  const double x_new = blade.x_alpha + blade.a - a;  // c.g. at a + x_alpha stays put
+  const double r2_cg = blade.r_alpha * blade.r_alpha - blade.x_alpha * blade.x_alpha;
+  out.a = a;
+  out.x_alpha = x_new;
+  out.r_alpha = std::sqrt(r2_cg + x_new * x_new);
+  out.validate();
+  return out;
 }
 
 }  // namespace bladerow

@@ -31,7 +31,7 @@ std::vector<SweepPoint> flutter_sweep(const std::vector<double>& values, const R
 ///    value = delta, e.g. 0.01 for the paper's "1 %").
 ///  * Damping: zeta_h = zeta_alpha = value on every blade.
 ///  * ElasticAxis: a = value on every blade with the centre of gravity and the inertia about
-///    it held fixed (move_elastic_axis below).
+///    it held fixed (structure/blade_properties.hpp's move_elastic_axis).
 ///  * BendingFrequency: omega_h,s = value * omega0 (omega0 = reference_frequency(base)).
 enum class SweptParameter { AlternatingMistuning, Damping, ElasticAxis, BendingFrequency };
 
@@ -41,12 +41,5 @@ SweptParameter SweptParameterFromString(const std::string& name);
 
 /// The factory for `parameter` on `base` (copied).
 RowFactory parameter_row_factory(const BladeRow& base, SweptParameter parameter);
-
-/// Blade with its elastic axis moved to `a`, the c.g. (at a + x_alpha, semichords aft of
-/// mid-chord) and the radius of gyration about the c.g. unchanged (parallel-axis theorem):
-///   x_alpha' = x_alpha + a_old - a,   r_alpha'^2 = r_alpha^2 - x_alpha^2 + x_alpha'^2.
-/// Rotor 12 (c.g. at mid-chord): r_alpha 0.5774 at a = 0 gives 0.7638 at a = +-0.5 (table 1).
-/// Frequencies and damping are kept.
-BladeProperties move_elastic_axis(const BladeProperties& blade, double a);
 
 }  // namespace bladerow

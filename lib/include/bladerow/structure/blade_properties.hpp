@@ -36,4 +36,12 @@ inline bool operator!=(const BladeProperties& lhs, const BladeProperties& rhs) {
   return !(lhs == rhs);
 }
 
+/// Blade with its elastic axis moved to `a`, the c.g. (at a + x_alpha, semichords aft of
+/// mid-chord) and the radius of gyration about the c.g. unchanged (parallel-axis theorem):
+///   x_alpha' = x_alpha + a_old - a,   r_alpha'^2 = r_alpha^2 - x_alpha^2 + x_alpha'^2.
+/// Rotor 12 (c.g. at mid-chord): r_alpha 0.5774 at a = 0 gives 0.7638 at a = +-0.5 (table 1).
+/// Frequencies and damping are kept. Throws std::invalid_argument for a non-finite `a`
+/// or a blade that fails validate() after the move.
+BladeProperties move_elastic_axis(const BladeProperties& blade, double a);
+
 }  // namespace bladerow
