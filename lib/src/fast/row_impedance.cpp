@@ -6,7 +6,7 @@
 
 #include "bladerow/operators/dft_matrix.hpp"
 #include "solvers/model_blocks.hpp"
-#include "structure/validation.hpp"
+#include "structure/section_stiffness.hpp"
 
 namespace bladerow {
 
@@ -17,13 +17,7 @@ void check_excitation(const WakeExcitation& excitation, int blades);  // solvers
 using cd = std::complex<double>;
 
 ImpedanceBlocks impedance_blocks(const BladeProperties& blade, double omega0, DofModel dof) {
-  blade.validate();
-  detail::require_positive("impedance_blocks: ", "omega0", omega0);
-  const double gamma_h = blade.omega_h / omega0;
-  const double gamma_alpha = blade.omega_alpha / omega0;
-  const double r2 = blade.r_alpha * blade.r_alpha;
-  const cd g_kh = blade.mu * gamma_h * gamma_h * cd(1.0, 2.0 * blade.zeta_h);
-  const cd g_ka = blade.mu * r2 * gamma_alpha * gamma_alpha * cd(1.0, 2.0 * blade.zeta_alpha);
+  const auto [r2, g_kh, g_ka] = detail::section_stiffness(blade, omega0, "impedance_blocks: ");
   ImpedanceBlocks b;
   switch (dof) {
     case DofModel::Coupled:

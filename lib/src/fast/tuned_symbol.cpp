@@ -7,7 +7,6 @@
 
 #include "bladerow/operators/dense_operator.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
-#include "bladerow/structure/blade_field.hpp"
 #include "fast/block_kernels.hpp"
 #include "fast/wave_output.hpp"
 #include "solvers/model_blocks.hpp"
@@ -20,26 +19,9 @@ void check_excitation(const WakeExcitation& excitation, int blades);  // solvers
 
 using detail::cd;
 
-namespace {
-void require_tuned(const BladeRow& row) {
-  for (int s = 1; s < row.size(); ++s) {
-    if (row.blades[s] == row.blades[0]) continue;
-    for (BladeField f :
-         {BladeField::Mu, BladeField::RAlpha, BladeField::XAlpha, BladeField::ElasticAxis,
-          BladeField::OmegaH, BladeField::OmegaAlpha, BladeField::ZetaH, BladeField::ZetaAlpha}) {
-      if (get_field(row.blades[s], f) != get_field(row.blades[0], f)) {
-        throw std::invalid_argument("TunedSymbol: the row is mistuned (blade " + std::to_string(s) +
-                                    " differs from blade 0 in " + ToString(f) +
-                                    "); use the Woodbury, Krylov or dense solver");
-      }
-    }
-  }
-}
-}  // namespace
-
 TunedSymbol::TunedSymbol(const BladeRow& row, const AeroTable& table)
     : TunedSymbol(RowImpedance(row, table), row.blades.front()) {
-  require_tuned(row);
+  detail::require_tuned(row, "TunedSymbol", "use the Woodbury, Krylov or dense solver");
 }
 
 TunedSymbol::TunedSymbol(const RowImpedance& model, const BladeProperties& reference)

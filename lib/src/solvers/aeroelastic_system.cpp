@@ -8,28 +8,34 @@
 
 namespace bladerow {
 
+namespace {
+AeroelasticSystem make_system(const BladeRow& row, Formulation formulation, Eigen::MatrixXcd op,
+                              Eigen::MatrixXcd wake_rhs, Eigen::MatrixXcd to_blades,
+                              Eigen::MatrixXcd to_waves) {
+  return AeroelasticSystem{formulation,
+                           row.size(),
+                           row.dof,
+                           DenseOperator(std::move(op)),
+                           std::move(wake_rhs),
+                           std::move(to_blades),
+                           std::move(to_waves)};
+}
+}  // namespace
+
 AeroelasticSystem assemble_system(const BladeRow& row, const AeroTable& table,
                                   Formulation formulation) {
   if (formulation == Formulation::EMatrix) {
     EMatrixSystem sys = assemble_e_matrix(row, table);
     const Eigen::Index n = sys.P.rows();
-    return AeroelasticSystem{formulation,
-                             row.size(),
-                             row.dof,
-                             DenseOperator(std::move(sys.P)),
-                             std::move(sys.wake_rhs),
-                             std::move(sys.E),  // X = E Y (eq. 3)
-                             Eigen::MatrixXcd::Identity(n, n)};
+    return make_system(row, formulation, std::move(sys.P), std::move(sys.wake_rhs),
+                       std::move(sys.E),  // X = E Y (eq. 3)
+                       Eigen::MatrixXcd::Identity(n, n));
   }
   PhysicalSystem sys = assemble_physical(row, table);
   const Eigen::Index n = sys.H.rows();
-  return AeroelasticSystem{formulation,
-                           row.size(),
-                           row.dof,
-                           DenseOperator(std::move(sys.H)),
-                           std::move(sys.wake_rhs),
-                           Eigen::MatrixXcd::Identity(n, n),
-                           dft_matrix_inverse(row.size(), dofs_per_blade(row.dof))};  // Y = E^-1 X
+  return make_system(row, formulation, std::move(sys.H), std::move(sys.wake_rhs),
+                     Eigen::MatrixXcd::Identity(n, n),
+                     dft_matrix_inverse(row.size(), dofs_per_blade(row.dof)));  // Y = E^-1 X
 }
 
 }  // namespace bladerow

@@ -6,16 +6,11 @@
 namespace bladerow {
 
 EMatrixSystem assemble_e_matrix(const BladeRow& row, const AeroTable& table) {
-  detail::check_model(row, table, "assemble_e_matrix");
-  const int n = row.size();
-  const int d = dofs_per_blade(row.dof);
-
-  EMatrixSystem sys;
-  sys.blades = n;
-  sys.dofs = d;
+  EMatrixSystem sys = detail::structural_system<EMatrixSystem>(row, table, "assemble_e_matrix");
+  const int n = sys.blades;
+  const int d = sys.dofs;
   sys.E = dft_matrix(n, d);              // eq. (4)
   sys.E_inv = dft_matrix_inverse(n, d);  // E^H / N
-  detail::structural_blocks(row, sys.D, sys.G);
   sys.A = Eigen::MatrixXcd::Zero(n * d, n * d);
   sys.AD = Eigen::MatrixXcd::Zero(n * d, n);
 

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bladerow/structure/blade_field.hpp"
 #include "bladerow/structure/section_matrices.hpp"
 
 namespace bladerow::detail {
@@ -16,6 +17,21 @@ void check_model(const BladeRow& row, const AeroTable& table, const char* where)
                                 std::to_string(table.size()) +
                                 " entries but the row has N = " + std::to_string(row.size()) +
                                 " blades (one entry per r = 0 .. N-1 is required)");
+  }
+}
+
+void require_tuned(const BladeRow& row, const char* who, const char* advice) {
+  for (int s = 1; s < row.size(); ++s) {
+    if (row.blades[s] == row.blades[0]) continue;
+    for (BladeField f :
+         {BladeField::Mu, BladeField::RAlpha, BladeField::XAlpha, BladeField::ElasticAxis,
+          BladeField::OmegaH, BladeField::OmegaAlpha, BladeField::ZetaH, BladeField::ZetaAlpha}) {
+      if (get_field(row.blades[s], f) != get_field(row.blades[0], f)) {
+        throw std::invalid_argument(std::string(who) + ": the row is mistuned (blade " +
+                                    std::to_string(s) + " differs from blade 0 in " + ToString(f) +
+                                    "); " + advice);
+      }
+    }
   }
 }
 

@@ -7,14 +7,9 @@
 namespace bladerow {
 
 PhysicalSystem assemble_physical(const BladeRow& row, const AeroTable& table) {
-  detail::check_model(row, table, "assemble_physical");
-  const int n = row.size();
-  const int d = dofs_per_blade(row.dof);
-
-  PhysicalSystem sys;
-  sys.blades = n;
-  sys.dofs = d;
-  detail::structural_blocks(row, sys.D, sys.G);
+  PhysicalSystem sys = detail::structural_system<PhysicalSystem>(row, table, "assemble_physical");
+  const int n = sys.blades;
+  const int d = sys.dofs;
   sys.F_wake = Eigen::MatrixXcd::Zero(n * d, n);
 
   if (has_common_elastic_axis(row)) {

@@ -6,7 +6,6 @@
 
 #include "bladerow/operators/dense_operator.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
-#include "bladerow/structure/blade_field.hpp"
 #include "bladerow/structure/section_matrices.hpp"
 #include "solvers/mode_builder.hpp"
 #include "solvers/model_blocks.hpp"
@@ -15,21 +14,6 @@ namespace bladerow {
 
 namespace detail {
 namespace {
-void require_tuned(const BladeRow& row) {
-  for (int s = 1; s < row.size(); ++s) {
-    if (row.blades[s] == row.blades[0]) continue;
-    for (BladeField f :
-         {BladeField::Mu, BladeField::RAlpha, BladeField::XAlpha, BladeField::ElasticAxis,
-          BladeField::OmegaH, BladeField::OmegaAlpha, BladeField::ZetaH, BladeField::ZetaAlpha}) {
-      if (get_field(row.blades[s], f) != get_field(row.blades[0], f)) {
-        throw std::invalid_argument("tuned solver: the row is mistuned (blade " +
-                                    std::to_string(s) + " differs from blade 0 in " + ToString(f) +
-                                    "); use the E-matrix or physical formulation");
-      }
-    }
-  }
-}
-
 /// N x 2 blade amplitudes of the pure wave r with amplitude y (d-vector).
 Eigen::MatrixXcd wave_blades(const Eigen::VectorXcd& y, int r, int n, DofModel dof) {
   Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(n, 2);
@@ -50,7 +34,7 @@ Eigen::MatrixXcd wave_only(const Eigen::VectorXcd& y, int r, int n, DofModel dof
 
 std::vector<Eigen::MatrixXcd> tuned_wave_matrices(const BladeRow& row, const AeroTable& table) {
   detail::check_model(row, table, "tuned_wave_matrices");
-  detail::require_tuned(row);
+  detail::require_tuned(row, "tuned solver", "use the E-matrix or physical formulation");
   const BladeProperties& blade = row.blades.front();
   const SectionMatrices m = section_matrices(blade, reference_frequency(row), row.dof);
   const AeroTable at_axis = shift_elastic_axis(table, blade.a);

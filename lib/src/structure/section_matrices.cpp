@@ -2,19 +2,12 @@
 
 #include <complex>
 
-#include "structure/validation.hpp"
+#include "structure/section_stiffness.hpp"
 
 namespace bladerow {
 
 SectionMatrices section_matrices(const BladeProperties& blade, double omega0, DofModel dof) {
-  blade.validate();
-  detail::require_positive("section_matrices: ", "omega0", omega0);
-  using cd = std::complex<double>;
-  const double gamma_h = blade.omega_h / omega0;          // eq. (11)
-  const double gamma_alpha = blade.omega_alpha / omega0;  // eq. (11)
-  const double r2 = blade.r_alpha * blade.r_alpha;
-  const cd g_kh = blade.mu * gamma_h * gamma_h * cd(1.0, 2.0 * blade.zeta_h);
-  const cd g_ka = blade.mu * r2 * gamma_alpha * gamma_alpha * cd(1.0, 2.0 * blade.zeta_alpha);
+  const auto [r2, g_kh, g_ka] = detail::section_stiffness(blade, omega0, "section_matrices: ");
 
   SectionMatrices m;
   switch (dof) {
