@@ -9,10 +9,7 @@ namespace bladerow::cli {
 namespace {
 
 void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
-  r.check_keys(s, k_range_keys());
-  FlutterAnalysis a;
-  ok &= read_k_range(r, s, a.range);
-  run.flutter = a;
+  ok &= read_k_range_analysis(r, s, run.flutter);
 }
 
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {

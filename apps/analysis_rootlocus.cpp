@@ -9,10 +9,7 @@ namespace bladerow::cli {
 namespace {
 
 void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
-  r.check_keys(s, k_range_keys());
-  RootLocusAnalysis a;
-  ok &= read_k_range(r, s, a.range);
-  run.rootlocus = a;
+  ok &= read_k_range_analysis(r, s, run.rootlocus);
 }
 
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {

@@ -3,6 +3,7 @@
 // case_reader.cpp reads the file and its variants; case_schema.cpp the sections of one run
 // ([row], [blade], [aero], [solver], then every analysis of analysis_registry.hpp, then the
 // rows the run builds); mistuning_schema.cpp [mistuning]; each analysis file its own table.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,16 @@ void read_mistuning(Reader& r, const Scope& root, RunSpec& run, bool& ok);
 /// The k range keys of [rootlocus], [flutter] and [sweep], and their reader.
 const std::vector<std::string>& k_range_keys();
 bool read_k_range(Reader& r, const Scope& s, KRange& range);
+
+/// An analysis table that is a k range only ([rootlocus], [flutter]): its keys checked, read into
+/// `out` (set even when a key is wrong); false when something is wrong.
+template <class KRangeAnalysis>
+bool read_k_range_analysis(Reader& r, const Scope& s, std::optional<KRangeAnalysis>& out) {
+  r.check_keys(s, k_range_keys());
+  KRangeAnalysis a;
+  const bool ok = read_k_range(r, s, a.range);
+  out = a;
+  return ok;
+}
 
 }  // namespace bladerow::cli
