@@ -24,15 +24,15 @@
 #include "bladerow/solvers/aero_table.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/mistuning.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow::benchfast {
 
 inline constexpr double kReducedFrequency = 1.2;
 
-namespace r12 = detail::rotor12;
+namespace r12 = test::rotor12;
 
-/// Rotor 12's blade (flutter/rotor12_case.hpp) with zeta_h = zeta_alpha = 0.002.
+/// Rotor 12's blade (support/rotor12.hpp) with zeta_h = zeta_alpha = 0.002.
 inline BladeProperties rotor12_blade() {
   return r12::blade(0.0, r12::kOmegaHRatio, 0.002);
 }

@@ -83,9 +83,10 @@ void BM_FastSetup(benchmark::State& state) {
   state.counters["N"] = n;
 }
 
-void BM_DenseLU(benchmark::State& state) {
+// The dense LU of one formulation's system (assembled once), per solve.
+void dense_response(benchmark::State& state, Formulation formulation) {
   const int n = static_cast<int>(state.range(0));
-  const AeroelasticSystem sys = assemble_system(random_row(n), table(n), Formulation::Physical);
+  const AeroelasticSystem sys = assemble_system(random_row(n), table(n), formulation);
   for (auto _ : state) {
     ForcedResponse out = solve_response(sys, wake(n), kRatio);
     benchmark::DoNotOptimize(out.blades.data());
@@ -93,14 +94,12 @@ void BM_DenseLU(benchmark::State& state) {
   state.counters["N"] = n;
 }
 
+void BM_DenseLU(benchmark::State& state) {
+  dense_response(state, Formulation::Physical);
+}
+
 void BM_DenseEMatrix(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const AeroelasticSystem sys = assemble_system(random_row(n), table(n), Formulation::EMatrix);
-  for (auto _ : state) {
-    ForcedResponse out = solve_response(sys, wake(n), kRatio);
-    benchmark::DoNotOptimize(out.blades.data());
-  }
-  state.counters["N"] = n;
+  dense_response(state, Formulation::EMatrix);
 }
 
 void small(benchmark::internal::Benchmark* b) {
@@ -110,29 +109,16 @@ void fast_sizes(benchmark::internal::Benchmark* b) {
   small(b);
   for (int n : {1024, 2048, 4096, 8192}) b->Arg(n);
 }
+// N = 2^14 .. 2^20, one iteration each.
+void large_sizes(benchmark::internal::Benchmark* b) {
+  for (int e = 14; e <= 20; ++e) b->Arg(1 << e);
+  b->Iterations(1)->Unit(benchmark::kMillisecond);
+}
 
 BENCHMARK(BM_FastResponse)->Apply(fast_sizes)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FastResponse)
-    ->Arg(1 << 14)
-    ->Arg(1 << 15)
-    ->Arg(1 << 16)
-    ->Arg(1 << 17)
-    ->Arg(1 << 18)
-    ->Arg(1 << 19)
-    ->Arg(1 << 20)
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastResponse)->Apply(large_sizes);
 BENCHMARK(BM_FastResponseInSweep)->Apply(fast_sizes)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FastResponseInSweep)
-    ->Arg(1 << 14)
-    ->Arg(1 << 15)
-    ->Arg(1 << 16)
-    ->Arg(1 << 17)
-    ->Arg(1 << 18)
-    ->Arg(1 << 19)
-    ->Arg(1 << 20)
-    ->Iterations(1)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FastResponseInSweep)->Apply(large_sizes);
 BENCHMARK(BM_FastSetup)
     ->Arg(56)
     ->Arg(1024)

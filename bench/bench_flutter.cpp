@@ -5,7 +5,7 @@
 //
 // Benchmarks: a full flutter search (k from 0.05 to 3, 60 logarithmic points, every branch
 // tracked, every crossing refined to |mu_bar| <= 1e-10) of NASA Rotor 12 (N = 56, the reading
-// of lib/src/flutter/rotor12_case.hpp), tuned and randomly mistuned (omega_alpha, sigma =
+// of tests/support/rotor12.hpp), tuned and randomly mistuned (omega_alpha, sigma =
 // 0.005, seed 7), torsion-only and coupled (omega_h/omega0 = 0.357, a = 0). Each iteration
 // starts from an empty aerodynamic cache, so the time includes the coefficients. Counters:
 // V_F/(b omega0), |mu_bar| at the critical crossing (the error next to the time), eigen-solves,
@@ -21,6 +21,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -34,12 +35,13 @@
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/flutter/flutter_sweep.hpp"
 #include "bladerow/structure/mistuning.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
+#include "support/secular_strategy.hpp"
 
 namespace {
 
 using namespace bladerow;
-namespace r12 = bladerow::detail::rotor12;
+namespace r12 = bladerow::test::rotor12;
 
 FlutterOptions search_options(EigenBackend backend, bool refine_all) {
   FlutterOptions o;
@@ -49,6 +51,16 @@ FlutterOptions search_options(EigenBackend backend, bool refine_all) {
   o.locus.eigen = make_eigen_strategy(backend);
   o.refine_all = refine_all;
   return o;
+}
+
+// One timed run, in seconds of wall time (the searches take seconds).
+void once_in_seconds(benchmark::internal::Benchmark* b) {
+  b->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+}
+
+// Argument 0: the dense E-matrix search (every branch of the row at once), 1: Automatic.
+EigenBackend dense_or_automatic(std::int64_t arg) {
+  return arg == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic;
 }
 
 void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backend) {
@@ -91,9 +103,7 @@ BENCHMARK(BM_FlutterSearchTuned)
     ->Args({0, 1})
     ->Args({1, 0})
     ->Args({1, 1})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+    ->Apply(once_in_seconds);
 
 // Random torsional-frequency mistuning, sigma = 0.005, seed 7 (structure/mistuning.hpp).
 // range(1): 0 dense E-matrix (every branch of the row tracked at once), 1 Automatic (the dense
@@ -101,17 +111,14 @@ BENCHMARK(BM_FlutterSearchTuned)
 void BM_FlutterSearchRandomMistuned(benchmark::State& state) {
   const BladeRow row = apply_deviations(r12::row(dof_of(state.range(0))), BladeField::OmegaAlpha,
                                         random_normal_deviations(r12::kBlades, 0.005, 7));
-  run_search(state, row,
-             state.range(1) == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic);
+  run_search(state, row, dense_or_automatic(state.range(1)));
 }
 BENCHMARK(BM_FlutterSearchRandomMistuned)
     ->ArgNames({"coupled", "automatic"})
     ->Args({0, 0})
     ->Args({1, 0})
     ->Args({1, 1})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+    ->Apply(once_in_seconds);
 
 // Alternating mistuning of omega_alpha (+-0.5 %, the paper's figs. 4-12), coupled, N blades.
 // range(1): 0 dense E-matrix, 1 Automatic (periodic: N/2 exact blocks of 4 x 4).
@@ -119,17 +126,14 @@ void BM_FlutterSearchAlternating(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const BladeRow row = apply_deviations(make_tuned_row(n, r12::blade(), DofModel::Coupled),
                                         BladeField::OmegaAlpha, alternating_deviations(n, 0.01));
-  run_search(state, row,
-             state.range(1) == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic);
+  run_search(state, row, dense_or_automatic(state.range(1)));
 }
 BENCHMARK(BM_FlutterSearchAlternating)
     ->ArgNames({"N", "automatic"})
     ->Args({56, 0})
     ->Args({56, 1})
     ->Args({1024, 1})
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+    ->Apply(once_in_seconds);
 
 // A randomly mistuned large row (sigma = 0.005 on omega_alpha, seed 7, coupled): no period, N d
 // above 512, so Automatic takes the least-stable subset path (10 least stable modes per k by
@@ -151,23 +155,9 @@ void BM_FlutterSearchLargeRandom(benchmark::State& state) {
   state.counters["uncertified"] = s.uncertified_solves;
   state.SetLabel(ToString(s.status) + " " + s.path + (s.certified ? " certified" : " uncertified"));
 }
-BENCHMARK(BM_FlutterSearchLargeRandom)
-    ->ArgName("N")
-    ->Arg(1024)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+BENCHMARK(BM_FlutterSearchLargeRandom)->ArgName("N")->Arg(1024)->Apply(once_in_seconds);
 
-EigenStrategy secular_strategy() {
-  return {"fast-secular", [](const BladeRow& row, const AeroTable& table) {
-            SecularEigenSummary summary;
-            EigenResult result = eigen_secular(row, table, {}, &summary);
-            if (!summary.complete) {
-              throw std::runtime_error("secular eigen-solve incomplete: " + summary.BriefReport());
-            }
-            return result;
-          }};
-}
+using test::secular_strategy;
 
 // range(0): 0 tuned (per-r solver), 1 one rogue blade (secular solver); torsion-only.
 void BM_FlutterSearchLargeRow(benchmark::State& state) {
@@ -194,13 +184,7 @@ void BM_FlutterSearchLargeRow(benchmark::State& state) {
   state.counters["aero_s"] = s.aero_seconds;
   state.SetLabel(ToString(s.status) + " " + s.eigen_solver);
 }
-BENCHMARK(BM_FlutterSearchLargeRow)
-    ->ArgName("rogue")
-    ->Arg(0)
-    ->Arg(1)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+BENCHMARK(BM_FlutterSearchLargeRow)->ArgName("rogue")->Arg(0)->Arg(1)->Apply(once_in_seconds);
 
 // ---- the Rotor-12 curves of figs. 6, 10, 11, 12 -------------------------------------------
 

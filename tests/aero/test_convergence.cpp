@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "aero_reference.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "support/aero_reference.hpp"
 
 namespace bladerow {
 namespace {

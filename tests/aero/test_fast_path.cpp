@@ -7,9 +7,9 @@
 #include <cstdio>
 
 #include "aero/dense_reference.hpp"
-#include "aero_reference.hpp"
 #include "bladerow/aero/whitehead.hpp"
 #include "legacy_reference.hpp"
+#include "support/aero_reference.hpp"
 
 namespace bladerow {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "aero_reference.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "support/aero_reference.hpp"
 
 namespace bladerow {
 namespace {

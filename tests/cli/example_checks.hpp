@@ -18,7 +18,7 @@
 #include "bladerow/solvers/tuned.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "cli_process.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow::clitest {
 
@@ -41,10 +41,11 @@ inline AeroTable table_at(double gap_chord, double stagger_deg, double k, int bl
 }
 
 /// NASA Rotor 12 as the examples read table 1 (examples/rotor12/*.toml and
-/// flutter/rotor12_case.hpp): the cascade tables of its 56 phase angles at k about axis a.
+/// support/rotor12.hpp): the cascade tables of its 56 phase angles at k about axis a.
 inline AeroTable rotor12_table(double k, double a) {
-  namespace r12 = detail::rotor12;
-  return table_at(r12::kGapChord, r12::kStaggerDeg, k, r12::kBlades, a);
+  const test::ExampleCase& c = test::rotor12::base_case();
+  return table_at(c.number("row.gap_chord"), c.number("row.stagger_deg"), k,
+                  c.integer("row.blades"), a);
 }
 
 /// eigenvalues.csv, mode_shapes.csv and mode_ibpa.csv of one `[modes]` run against `want`

@@ -19,13 +19,14 @@
 #include "bladerow/structure/random_normal.hpp"
 #include "bladerow/version.hpp"
 #include "example_checks.hpp"
+#include "support/search_options.hpp"
 
 namespace {
 
 using namespace bladerow;
 using namespace bladerow::clitest;
 
-namespace r12 = bladerow::detail::rotor12;
+namespace r12 = bladerow::test::rotor12;
 
 const std::string kExamples = std::string(BLADEROW_SOURCE_DIR) + "/examples/rotor12/";
 
@@ -94,12 +95,8 @@ void expect_library_search(const std::string& dir, std::size_t row_index, const 
                            double k_min, double k_max, int k_points) {
   const Table f = read_table(dir + "/flutter.csv");
   ASSERT_EQ(f.text(row_index, "status"), "flutter");
-  FlutterOptions o;
-  o.locus.k_min = k_min;
-  o.locus.k_max = k_max;
-  o.locus.k_points = k_points;
-  o.refine_all = false;
-  const FlutterSummary s = find_flutter(row, r12::geometry(), o);
+  const FlutterSummary s =
+      find_flutter(row, r12::geometry(), test::critical_search(k_min, k_max, k_points));
   ASSERT_EQ(s.status, FlutterStatus::Flutter) << s.BriefReport();
   EXPECT_NEAR(s.critical()->k, f.number(row_index, "k_F"), 1e-6 * s.critical()->k);
   EXPECT_NEAR(s.flutter_speed(), f.number(row_index, "V_F"), 1e-6 * s.flutter_speed());

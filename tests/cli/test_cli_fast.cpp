@@ -22,6 +22,13 @@ namespace {
 using namespace bladerow;
 using namespace bladerow::clitest;
 
+/// [mistuning]: every blade's omega_alpha random, sigma = 1 %, from `seed`.
+std::string random_omega_alpha(int seed) {
+  return "\n[mistuning]\nkind = \"random-normal\"\nproperty = \"omega_alpha\"\nlevel = 0.01\nseed "
+         "= " +
+         std::to_string(seed) + "\n";
+}
+
 /// A Rotor-12-like coupled row of N blades with zeta = 0.002 (the geometry of examples/rotor12).
 std::string rotor_row(int blades, const std::string& dof = "coupled") {
   return "[row]\nblades = " + std::to_string(blades) +
@@ -31,13 +38,8 @@ std::string rotor_row(int blades, const std::string& dof = "coupled") {
 }
 
 BladeRow rotor_tuned(int blades, DofModel dof = DofModel::Coupled) {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.omega_h = 0.357;
-  b.omega_alpha = 1.0;
-  b.zeta_h = 0.002;
-  b.zeta_alpha = 0.002;
+  BladeProperties b = test::rotor12::base_case().blade();  // the shipped Rotor-12 blade
+  b.zeta_h = b.zeta_alpha = 0.002;
   return make_tuned_row(blades, b, dof);
 }
 
@@ -89,13 +91,7 @@ void expect_peaks_match(const std::string& dir, const BladeRow& row, const AeroT
 // short sweep, the Schur form when the refinement makes the sweep long, Woodbury for one
 // mistuned blade. Each table equals the dense E-matrix response to 1e-10.
 TEST(CliFast, AutomaticResponseEqualsDenseEMatrix) {
-  const std::string out = run_case("auto", rotor_row(56) + R"(
-[mistuning]
-kind = "random-normal"
-property = "omega_alpha"
-level = 0.01
-seed = 3
-
+  const std::string out = run_case("auto", rotor_row(56) + random_omega_alpha(3) + R"(
 [response]
 k = 1.2
 engine_orders = [11]
@@ -215,13 +211,7 @@ void expect_least_stable(const std::string& dir, const EigenResult& dense, int c
 // k = 0.642 the same row's Arnoldi search returns the least stable torsion modes but misses the
 // bending branch, which is less stable there; results.json then says certified: false.)
 TEST(CliFast, ModesCountEqualsDenseHead) {
-  const std::string out = run_case("count", rotor_row(7) + R"(
-[mistuning]
-kind = "random-normal"
-property = "omega_alpha"
-level = 0.01
-seed = 11
-
+  const std::string out = run_case("count", rotor_row(7) + random_omega_alpha(11) + R"(
 [modes]
 k = 1.2
 count = 3
@@ -272,13 +262,7 @@ TEST(CliFast, ResponseAboveFormerCapThroughKrylov) {
   constexpr int kBlades = 4100;
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
-  const std::string out = run_case("n4100", rotor_row(kBlades) + R"(
-[mistuning]
-kind = "random-normal"
-property = "omega_alpha"
-level = 0.01
-seed = 7
-
+  const std::string out = run_case("n4100", rotor_row(kBlades) + random_omega_alpha(7) + R"(
 [response]
 k = 1.2
 engine_orders = [11]

@@ -16,6 +16,7 @@
 #include "bladerow/structure/mistuning.hpp"
 #include "bladerow/structure/random_normal.hpp"
 #include "bladerow/version.hpp"
+#include "cli_cases.hpp"
 #include "example_checks.hpp"
 
 namespace {
@@ -38,34 +39,22 @@ TEST(CliRun, EveryExampleValidates) {
 
 // ---- small cases written here ----------------------------------------------------------------
 
-const char* kSmallRow = R"(
-[row]
-blades = 5
-gap_chord = 0.8
-stagger_deg = 40.0
-dof = "coupled"
+const std::string kSmallRow =
+    "\n" + small_row(5, "x_alpha = 0.1\na = -0.2\nzeta_h = 0.001\nzeta_alpha = 0.002\n");
 
-[blade]
-mu = 60.0
-r_alpha = 0.6
-x_alpha = 0.1
-a = -0.2
-omega_h = 0.6
-omega_alpha = 1.0
-zeta_h = 0.001
-zeta_alpha = 0.002
-)";
+/// Writes kSmallRow + `tables` as DIR/case.toml, runs it into DIR/out (quiet) and returns
+/// DIR/out; a failed run is a test failure with the tool's stderr.
+std::string run_small(const std::string& dir, const std::string& tables) {
+  write_file(dir + "/case.toml", kSmallRow + tables);
+  const std::string out = dir + "/out";
+  const Result r = run_cli({"run", dir + "/case.toml", "-o", out, "-q"});
+  EXPECT_EQ(r.status, 0) << r.err;
+  return out;
+}
 
 BladeRow small_tuned_row() {
-  BladeProperties b;
-  b.mu = 60.0;
-  b.r_alpha = 0.6;
-  b.x_alpha = 0.1;
-  b.a = -0.2;
-  b.omega_h = 0.6;
-  b.omega_alpha = 1.0;
-  b.zeta_h = 0.001;
-  b.zeta_alpha = 0.002;
+  // mu, r_alpha, x_alpha, a, omega_h, omega_alpha, zeta_h, zeta_alpha (blade_properties.hpp)
+  const BladeProperties b{60.0, 0.6, 0.1, -0.2, 0.6, 1.0, 0.001, 0.002};  // kSmallRow's
   return make_tuned_row(5, b, DofModel::Coupled);
 }
 
@@ -76,7 +65,7 @@ TEST(CliRun, ResponseWithCsvMistuningMatchesLibrary) {
   write_file(dir + "/blades.csv",
              "# per-blade values\nblade,omega_alpha,mu\n0,1.01,60\n1,0.99,61\n2,1.0,59.5\n"
              "3,1.02,60\n4,0.98,60.5\n");
-  write_file(dir + "/case.toml", std::string(kSmallRow) + R"(
+  write_file(dir + "/case.toml", kSmallRow + R"(
 [mistuning]
 kind = "explicit"
 file = "blades.csv"
@@ -126,7 +115,7 @@ wake_amplitude = 0.5
 // eigenvalue of the dense E-matrix problem at k_F, with V_F = nu_F / k_F (eq. 13).
 TEST(CliRun, FlutterPointIsNeutralEigenvalue) {
   const std::string dir = scratch_dir("flutter");
-  write_file(dir + "/case.toml", std::string(kSmallRow) + R"(
+  const std::string out = run_small(dir, R"(
 [mistuning]
 kind = "rogue-blade"
 property = "omega_alpha"
@@ -143,9 +132,6 @@ k_min = 0.05
 k_max = 3.0
 k_points = 12
 )");
-  const std::string out = dir + "/out";
-  const Result r = run_cli({"run", dir + "/case.toml", "-o", out, "-q"});
-  ASSERT_EQ(r.status, 0) << r.err;
   const Table f = read_table(out + "/flutter.csv");
   EXPECT_EQ(join_header(f.header), "parameter,value,k_F,nu_F,V_F,omega_F,dominant_r,status");
   ASSERT_EQ(f.rows.size(), 1u);
@@ -174,7 +160,7 @@ k_points = 12
 
 TEST(CliRun, SweepWritesOneRowPerValue) {
   const std::string dir = scratch_dir("sweep");
-  write_file(dir + "/case.toml", std::string(kSmallRow) + R"(
+  const std::string out = run_small(dir, R"(
 [sweep]
 parameter = "damping"
 values = [0.0, 0.01]
@@ -182,9 +168,6 @@ k_min = 0.05
 k_max = 3.0
 k_points = 30
 )");
-  const std::string out = dir + "/out";
-  const Result r = run_cli({"run", dir + "/case.toml", "-o", out, "-q"});
-  ASSERT_EQ(r.status, 0) << r.err;
   const Table f = read_table(out + "/flutter.csv");
   ASSERT_EQ(f.rows.size(), 2u);
   EXPECT_EQ(f.text(0, "parameter"), "damping");

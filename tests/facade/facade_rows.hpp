@@ -1,16 +1,16 @@
 #pragma once
-// Rows of the façade tests: Rotor-12 blades (lib/src/flutter/rotor12_case.hpp) with random,
+// Rows of the façade tests: Rotor-12 blades (tests/support/rotor12.hpp) with random,
 // alternating or rogue omega_alpha mistuning, and the dense references' direct tables
 // (cascade_coefficients_all, not the façade's AeroSource).
 #include <cstdint>
 
 #include "bladerow/aero/whitehead.hpp"
 #include "bladerow/bladerow.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow::facade_test {
 
-namespace r12 = detail::rotor12;
+namespace r12 = test::rotor12;
 
 inline BladeRow random_row(int n, DofModel dof, double zeta, double sigma = 0.01,
                            std::uint64_t seed = 7) {

@@ -26,6 +26,14 @@ FlutterSummary reference_search(const BladeRow& row, const FlutterRange& range,
   return find_flutter(row, direct, o);
 }
 
+/// The critical crossing only, pinned as tightly as the references (|mu_bar| <= 1e-13).
+AnalysisOptions critical_only() {
+  AnalysisOptions o;
+  o.flutter.mu_tolerance = 1e-13;
+  o.flutter.refine_all = false;
+  return o;
+}
+
 void expect_same_critical(const FlutterResult& got, const FlutterSummary& ref) {
   ASSERT_TRUE(got.IsSolutionUsable()) << got.BriefReport();
   ASSERT_EQ(ref.status, FlutterStatus::Flutter) << ref.FullReport();
@@ -45,10 +53,7 @@ void expect_same_critical(const FlutterResult& got, const FlutterSummary& ref) {
 TEST(FacadeFlutter, RandomRow12EqualsTheDenseEMatrixSearch) {
   Problem p = rotor12_problem(random_row(12, DofModel::Coupled, 0.002, 0.01, 11));
   p.k_range = {0.3, 1.6, 12};
-  AnalysisOptions o;
-  o.flutter.mu_tolerance = 1e-13;
-  o.flutter.refine_all = false;
-  const FlutterResult got = solve_flutter(p, o);
+  const FlutterResult got = solve_flutter(p, critical_only());
   EXPECT_EQ(got.status, Status::Converged) << got.BriefReport();
   EXPECT_EQ(got.method, Method::DensePhysical);
   EXPECT_EQ(got.path, "dense-physical");
@@ -67,10 +72,7 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
 #endif
   Problem p = rotor12_problem(random_row(56, DofModel::TorsionOnly, 0.002));
   p.k_range = {0.4, 0.6, 3};
-  AnalysisOptions o;
-  o.flutter.mu_tolerance = 1e-13;
-  o.flutter.refine_all = false;
-  const FlutterResult got = solve_flutter(p, o);
+  const FlutterResult got = solve_flutter(p, critical_only());
   EXPECT_EQ(got.status, Status::Converged) << got.BriefReport();
   expect_same_critical(got, reference_search(p.row, p.k_range, EigenBackend::DenseEMatrix));
 }
@@ -79,10 +81,7 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDenseEMatrixSearchNearTheCrossing) {
 TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
   Problem p = rotor12_problem(random_row(56, DofModel::Coupled, 0.002));
   p.k_range = {0.35, 1.0, 10};
-  AnalysisOptions o;
-  o.flutter.mu_tolerance = 1e-13;
-  o.flutter.refine_all = false;
-  const FlutterResult got = solve_flutter(p, o);
+  const FlutterResult got = solve_flutter(p, critical_only());
   EXPECT_EQ(got.path, "dense-physical");
   FlutterSummary ref = reference_search(p.row, p.k_range, EigenBackend::DensePhysical);
   expect_same_critical(got, ref);
@@ -93,10 +92,8 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
 TEST(FacadeFlutter, KrylovSubsetPathSaysWhetherItIsCertified) {
   Problem p = rotor12_problem(random_row(32, DofModel::TorsionOnly, 0.002, 0.01, 11));
   p.k_range = {0.4, 1.2, 6};
-  AnalysisOptions o;
+  AnalysisOptions o = critical_only();
   o.method = Method::Krylov;
-  o.flutter.mu_tolerance = 1e-13;
-  o.flutter.refine_all = false;
   const FlutterResult got = solve_flutter(p, o);
   EXPECT_EQ(got.path, "least-stable");
   EXPECT_EQ(got.method, Method::Krylov);

@@ -19,20 +19,13 @@
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "bladerow/structure/random_normal.hpp"
+#include "support/uniform.hpp"
 
 namespace bladerow::fasttest {
 
 using cd = std::complex<double>;
 
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : g_(seed) {}
-  double operator()(double lo, double hi) { return lo + (hi - lo) * (1.0 - g_.uniform()); }
-  cd complex(double scale) { return {(*this)(-scale, scale), (*this)(-scale, scale)}; }
-
- private:
-  Xoshiro256StarStar g_;
-};
+using test::Uniform;
 
 /// A synthetic table whose influence blocks c_m decay like 0.5^|m| (circular distance), so
 /// the aerodynamic coupling is dense but dominated by near neighbours, as for a real cascade;
@@ -87,16 +80,8 @@ inline AeroTable cascade_table(int n, double k, double axis) {
 
 /// A light blade (mu = 20) so the aerodynamic coupling matters.
 inline BladeProperties light_blade(bool damped) {
-  BladeProperties b;
-  b.mu = 20.0;
-  b.r_alpha = 0.5;
-  b.x_alpha = 0.1;
-  b.a = -0.2;
-  b.omega_h = 0.55;
-  b.omega_alpha = 1.0;
-  b.zeta_h = damped ? 0.004 : 0.0;
-  b.zeta_alpha = damped ? 0.006 : 0.0;
-  return b;
+  // mu, r_alpha, x_alpha, a, omega_h, omega_alpha, zeta_h, zeta_alpha (blade_properties.hpp)
+  return {20.0, 0.5, 0.1, -0.2, 0.55, 1.0, damped ? 0.004 : 0.0, damped ? 0.006 : 0.0};
 }
 
 enum class Kind { Tuned, Alternating, Random, Rogue, ExplicitList, AllFields, Axes };

@@ -18,7 +18,7 @@
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "fast_cases.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow {
 namespace {
@@ -246,12 +246,12 @@ TEST(CirculantPreconditioner, AutoTakesItOnTheBendingBranchOfARotor12LikeRow) {
   spec.level = 0.01;
   spec.seed = 2024;
   const BladeRow row = apply_mistuning(
-      make_tuned_row(n, detail::rotor12::blade(0.0, detail::rotor12::kOmegaHRatio, 0.002),
+      make_tuned_row(n, test::rotor12::blade(0.0, test::rotor12::kOmegaHRatio, 0.002),
                      DofModel::Coupled),
       spec);
   AeroTable table;
   table.elastic_axis = 0.0;
-  table.per_r = cascade_coefficients_all(detail::rotor12::geometry(), 1.2, n, 0.0);
+  table.per_r = cascade_coefficients_all(test::rotor12::geometry(), 1.2, n, 0.0);
   LeastStableOptions options;
   options.max_shifts = 1;
   LeastStableSummary summary;

@@ -3,11 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/flutter/flutter_sweep.hpp"
-#include "flutter/rotor12_case.hpp"
 #include "flutter_models.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow {
 namespace {
@@ -31,7 +33,11 @@ FlutterOptions cheap_options() {
   return o;
 }
 
-void expect_invalid(const FlutterOptions& o, const std::string& field) {
+/// Default options with one field spoiled: not valid, the message names `field`, validate()
+/// throws.
+void expect_invalid(const std::string& field, const std::function<void(FlutterOptions&)>& spoil) {
+  FlutterOptions o;
+  spoil(o);
   std::string error;
   EXPECT_FALSE(o.IsValid(&error)) << field;
   EXPECT_NE(error.find(field), std::string::npos) << error;
@@ -46,39 +52,20 @@ TEST(FlutterOptions, DefaultsAreValid) {
 }
 
 TEST(FlutterOptions, EachFieldIsChecked) {
-  FlutterOptions o;
-  o.locus.k_min = 0.0;
-  expect_invalid(o, "k_min");
-  o = {};
-  o.locus.k_max = o.locus.k_min;
-  expect_invalid(o, "k_max");
-  o = {};
-  o.locus.k_points = 1;
-  expect_invalid(o, "k_points");
-  o = {};
-  o.locus.eigen.solve = nullptr;
-  expect_invalid(o, "eigen.solve");
-  o = {};
-  o.mu_tolerance = -1.0;
-  expect_invalid(o, "mu_tolerance");
-  o = {};
-  o.max_iterations = 0;
-  expect_invalid(o, "max_iterations");
-  o = {};
-  o.dominant_phases = 0;
-  expect_invalid(o, "dominant_phases");
-  o = {};
-  o.locus.tracking.distance_ratio = 1.0;
-  expect_invalid(o, "distance_ratio");
-  o = {};
-  o.locus.tracking.overlap_margin = 0.0;
-  expect_invalid(o, "overlap_margin");
-  o = {};
-  o.locus.tracking.cluster_tolerance = 0.5;
-  expect_invalid(o, "cluster_tolerance");
-  o = {};
-  o.locus.tracking.max_bisections = 41;
-  expect_invalid(o, "max_bisections");
+  expect_invalid("k_min", [](FlutterOptions& o) { o.locus.k_min = 0.0; });
+  expect_invalid("k_max", [](FlutterOptions& o) { o.locus.k_max = o.locus.k_min; });
+  expect_invalid("k_points", [](FlutterOptions& o) { o.locus.k_points = 1; });
+  expect_invalid("eigen.solve", [](FlutterOptions& o) { o.locus.eigen.solve = nullptr; });
+  expect_invalid("mu_tolerance", [](FlutterOptions& o) { o.mu_tolerance = -1.0; });
+  expect_invalid("max_iterations", [](FlutterOptions& o) { o.max_iterations = 0; });
+  expect_invalid("dominant_phases", [](FlutterOptions& o) { o.dominant_phases = 0; });
+  expect_invalid("distance_ratio",
+                 [](FlutterOptions& o) { o.locus.tracking.distance_ratio = 1.0; });
+  expect_invalid("overlap_margin",
+                 [](FlutterOptions& o) { o.locus.tracking.overlap_margin = 0.0; });
+  expect_invalid("cluster_tolerance",
+                 [](FlutterOptions& o) { o.locus.tracking.cluster_tolerance = 0.5; });
+  expect_invalid("max_bisections", [](FlutterOptions& o) { o.locus.tracking.max_bisections = 41; });
 }
 
 TEST(FlutterOptions, MisuseThrows) {
@@ -169,7 +156,7 @@ TEST(AeroCache, OneTablePerK) {
 }
 
 TEST(Sweep, MoveElasticAxisKeepsTheCentreOfGravity) {
-  const BladeProperties mid = detail::rotor12::blade(0.0);
+  const BladeProperties mid = test::rotor12::blade(0.0);
   for (double a : {-0.5, 0.5}) {
     const BladeProperties b = move_elastic_axis(mid, a);
     EXPECT_NEAR(b.r_alpha, 0.7638, 5e-5);  // table 1

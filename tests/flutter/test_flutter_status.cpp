@@ -2,12 +2,12 @@
 #include <gtest/gtest.h>
 
 #include "bladerow/flutter/flutter_search.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow {
 namespace {
 
-namespace r12 = detail::rotor12;
+namespace r12 = test::rotor12;
 
 FlutterSummary search(double k_min, double k_max) {
   static AeroCache aero(r12::geometry(), r12::kBlades, 0.0);

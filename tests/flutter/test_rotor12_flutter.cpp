@@ -1,4 +1,4 @@
-// NASA Rotor 12 (Kaza & Kielb 1981, table 1; lib/src/flutter/rotor12_case.hpp): the paper's
+// NASA Rotor 12 (Kaza & Kielb 1981, table 1; tests/support/rotor12.hpp): the paper's
 // flutter-speed statements about figs. 6, 10, 11 and 12, checked on what the physics gives,
 // with narrow k ranges around the crossings so that the suite stays fast. The full curves are
 // written by bench/bench_flutter --curves (examples/rotor12/flutter/); docs/flutter.md lists
@@ -11,28 +11,19 @@
 
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/flutter/flutter_sweep.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
+#include "support/search_options.hpp"
 
 namespace bladerow {
 namespace {
 
-namespace r12 = detail::rotor12;
-
-AeroCache& rotor12_aero() {
-  // Tables about a = 0 serve every elastic axis (aero_cache.hpp).
-  static AeroCache cache(r12::geometry(), r12::kBlades, 0.0);
-  return cache;
-}
+namespace r12 = test::rotor12;
 
 /// V_F/(b omega0) of `row` searched over [k_min, k_max] (the critical crossing only).
 double flutter_speed(const BladeRow& row, double k_min, double k_max, int points,
                      const std::string& label) {
-  FlutterOptions o;
-  o.locus.k_min = k_min;
-  o.locus.k_max = k_max;
-  o.locus.k_points = points;
-  o.refine_all = false;
-  const FlutterSummary s = find_flutter(row, rotor12_aero(), o);
+  const FlutterSummary s =
+      find_flutter(row, r12::aero(), test::critical_search(k_min, k_max, points));
   EXPECT_EQ(s.status, FlutterStatus::Flutter) << label << ": " << s.FullReport();
   if (!s.critical()) return NAN;
   std::printf("[ Rotor12 ] %-44s V_F/(b omega0) = %.6f  k_F = %.5f  nu_F = %.5f  r = %d\n",
@@ -154,7 +145,7 @@ TEST(Rotor12Flutter, Fig11MistuningAndDampingRaiseCoupledFlutterSpeed) {
   o.locus.k_points = 8;
   o.refine_all = false;
   const FlutterSummary weak =
-      find_flutter(r12::row(DofModel::Coupled, -0.5, 1.0, 0.0), rotor12_aero(), o);
+      find_flutter(r12::row(DofModel::Coupled, -0.5, 1.0, 0.0), r12::aero(), o);
   EXPECT_EQ(weak.status, FlutterStatus::UnstableAtKMax) << weak.FullReport();
   const double damped = flutter_speed(r12::row(DofModel::Coupled, -0.5, 1.0, 0.002), 0.5, 0.9, 5,
                                       "fig11 a=-0.5 omega_h=1 zeta=0.002");

@@ -9,17 +9,13 @@
 #include "bladerow/fast/secular_eigen.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/structure/mistuning.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
+#include "support/secular_strategy.hpp"
 
 namespace bladerow {
 namespace {
 
-namespace r12 = detail::rotor12;
-
-AeroCache& rotor12_aero() {
-  static AeroCache cache(r12::geometry(), r12::kBlades, 0.0);
-  return cache;
-}
+namespace r12 = test::rotor12;
 
 FlutterSummary search(const BladeRow& row, EigenBackend backend, double k_min, double k_max) {
   FlutterOptions o;
@@ -30,7 +26,7 @@ FlutterSummary search(const BladeRow& row, EigenBackend backend, double k_min, d
   // |mu_bar| <= 1e-13 pins k_F to ~1e-10 (d mu_bar / dk ~ 1e-3 here), below the 1e-9 compared.
   o.mu_tolerance = 1e-13;
   o.refine_all = false;
-  return find_flutter(row, rotor12_aero(), o);
+  return find_flutter(row, r12::aero(), o);
 }
 
 TEST(SolversAgree, TunedRowAllBackends) {
@@ -61,16 +57,7 @@ TEST(SolversAgree, RandomlyMistunedRowBothFormulations) {
 // Woodbury determinant, issue 4) plugged in as an EigenStrategy: the flutter speed equals the
 // dense one to 1e-8 for a rogue blade (m = 1 mistuned blade) and for alternating mistuning
 // (m = N/2), torsion-only and coupled.
-EigenStrategy secular_strategy() {
-  return {"fast-secular", [](const BladeRow& row, const AeroTable& table) {
-            SecularEigenSummary summary;
-            EigenResult result = eigen_secular(row, table, {}, &summary);
-            if (!summary.complete) {
-              throw std::runtime_error("secular eigen-solve incomplete: " + summary.BriefReport());
-            }
-            return result;
-          }};
-}
+using test::secular_strategy;
 
 struct FastCase {
   const char* name;
@@ -95,9 +82,9 @@ TEST_P(DenseVersusFast, FlutterSpeedsAgree) {
   o.mu_tolerance = 1e-13;
   o.refine_all = false;
   o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
-  const FlutterSummary dense = find_flutter(row, rotor12_aero(), o);
+  const FlutterSummary dense = find_flutter(row, r12::aero(), o);
   o.locus.eigen = secular_strategy();
-  const FlutterSummary fast = find_flutter(row, rotor12_aero(), o);
+  const FlutterSummary fast = find_flutter(row, r12::aero(), o);
   ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
   ASSERT_EQ(fast.status, FlutterStatus::Flutter) << fast.FullReport();
   EXPECT_NEAR(fast.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8)

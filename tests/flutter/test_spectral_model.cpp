@@ -15,13 +15,13 @@
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/mistuning.hpp"
-#include "flutter/rotor12_case.hpp"
 #include "flutter/spectral_model.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow {
 namespace {
 
-namespace r12 = detail::rotor12;
+namespace r12 = test::rotor12;
 using cd = std::complex<double>;
 
 enum class Pattern { Tuned, Alternating, PeriodThree, AlternatingAxis, Random, Rogue };

@@ -14,18 +14,13 @@
 #include "bladerow/flutter/root_locus.hpp"
 #include "bladerow/solvers/tuned.hpp"
 #include "bladerow/structure/mistuning.hpp"
-#include "flutter/rotor12_case.hpp"
 #include "flutter_models.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow {
 namespace {
 
-namespace r12 = detail::rotor12;
-
-AeroCache& rotor12_aero() {
-  static AeroCache cache(r12::geometry(), r12::kBlades, 0.0);
-  return cache;
-}
+namespace r12 = test::rotor12;
 
 RootLocusOptions locus_options(int points, EigenBackend backend = EigenBackend::DenseEMatrix) {
   RootLocusOptions o;
@@ -39,7 +34,7 @@ RootLocusOptions locus_options(int points, EigenBackend backend = EigenBackend::
 TEST(Tracking, TunedBranchesKeepTheirTravellingWave) {
   const BladeRow row = r12::row(DofModel::TorsionOnly);
   RootLocusOptions o = locus_options(12);
-  const RootLocus locus = compute_root_locus(row, rotor12_aero(), o);
+  const RootLocus locus = compute_root_locus(row, r12::aero(), o);
   ASSERT_EQ(locus.branches, r12::kBlades);
   std::set<int> waves;
   for (int b = 0; b < locus.branches; ++b) {
@@ -52,7 +47,7 @@ TEST(Tracking, TunedBranchesKeepTheirTravellingWave) {
   EXPECT_EQ(waves.size(), static_cast<std::size_t>(r12::kBlades));  // every r once
   // And the tracked eigenvalue is the per-r problem's at every k.
   for (std::size_t i = 0; i < locus.k.size(); i += 3) {
-    const EigenResult tuned = eigen_tuned(row, rotor12_aero().table(locus.k[i]));
+    const EigenResult tuned = eigen_tuned(row, r12::aero().table(locus.k[i]));
     for (int b = 0; b < locus.branches; ++b) {
       const BranchPoint& p = locus.points[i][b];
       double best = INFINITY;
@@ -114,8 +109,8 @@ TEST_P(GridIndependence, CoarseAndFineLociAgreeAtCommonPoints) {
   spec.level = GetParam().level;
   spec.seed = 11;
   const BladeRow row = apply_mistuning(r12::row(DofModel::TorsionOnly), spec);
-  const RootLocus coarse = compute_root_locus(row, rotor12_aero(), locus_options(9));
-  const RootLocus fine = compute_root_locus(row, rotor12_aero(), locus_options(33));
+  const RootLocus coarse = compute_root_locus(row, r12::aero(), locus_options(9));
+  const RootLocus fine = compute_root_locus(row, r12::aero(), locus_options(33));
   ASSERT_EQ(coarse.branches, fine.branches);
   // Compare at the coarse grid's own points (both loci also hold points inserted by step
   // halving, which differ); make_k_grid nests the 9-point grid in the 33-point one exactly.
@@ -149,7 +144,7 @@ TEST(Tracking, AlternatingPairsStayPaired) {
                                         alternating_deviations(r12::kBlades, 0.01));
   RootLocusOptions o = locus_options(10);
   o.keep_modes = true;
-  const RootLocus locus = compute_root_locus(row, rotor12_aero(), o);
+  const RootLocus locus = compute_root_locus(row, r12::aero(), o);
   const int half = r12::kBlades / 2;
   for (int b = 0; b < locus.branches; ++b) {
     const int pair = locus.points.back()[b].dominant_r % half;

@@ -21,7 +21,7 @@
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "bladerow/structure/random_normal.hpp"
-#include "flutter/rotor12_case.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow::linalgtest {
 
@@ -78,7 +78,7 @@ inline Eigen::MatrixXcd random_matrix(Eigen::Index rows, Eigen::Index cols, std:
 /// H of a Rotor-12-like row (k = 0.8, zeta = 0.002), every blade mistuned at random (sigma =
 /// 2 % on omega_alpha; with AeroelasticAxes also the elastic axis, sigma = 0.02 semichords).
 inline Eigen::MatrixXcd aeroelastic_matrix(int blades, DofModel dof, bool axes) {
-  namespace r12 = detail::rotor12;
+  namespace r12 = test::rotor12;
   BladeRow row = make_tuned_row(blades, r12::blade(0.0, r12::kOmegaHRatio, 0.002), dof);
   MistuningSpec spec;
   spec.kind = MistuningKind::RandomNormal;

@@ -10,14 +10,14 @@ namespace {
 
 TEST(AeroTable, AxisShiftReproducesTheodorsenAtAnyAxis) {
   for (double k : {0.1, 0.642, 1.2, 3.0}) {
-    const AeroCoefficients mid = test::theodorsen(k, 0.0);
+    const AeroCoefficients mid = test::isolated_airfoil(k, 0.0);
     for (double a : {-0.5, -0.2, 0.3, 0.5}) {
-      const AeroCoefficients ref = test::theodorsen(k, a);
+      const AeroCoefficients ref = test::isolated_airfoil(k, a);
       const AeroCoefficients moved = shift_elastic_axis(mid, 0.0, a);
       EXPECT_LE((moved.motion - ref.motion).norm(), 1e-13 * ref.motion.norm()) << k << " " << a;
       EXPECT_LE((moved.wake - ref.wake).norm(), 1e-13 * ref.wake.norm()) << k << " " << a;
       // From one off-centre axis to another, and back.
-      const AeroCoefficients there = shift_elastic_axis(test::theodorsen(k, -0.4), -0.4, a);
+      const AeroCoefficients there = shift_elastic_axis(test::isolated_airfoil(k, -0.4), -0.4, a);
       EXPECT_LE((there.motion - ref.motion).norm(), 1e-13 * ref.motion.norm());
       const AeroCoefficients back = shift_elastic_axis(moved, a, 0.0);
       EXPECT_LE((back.motion - mid.motion).norm(), 1e-13 * mid.motion.norm());

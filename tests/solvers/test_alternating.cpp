@@ -5,6 +5,7 @@
 
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/structure/mistuning.hpp"
+#include "support/test_names.hpp"
 #include "test_models.hpp"
 
 namespace bladerow {
@@ -41,11 +42,7 @@ INSTANTIATE_TEST_SUITE_P(EvenSizes, Alternating,
                          ::testing::Combine(::testing::Values(2, 4, 8, 12, 56),
                                             ::testing::Values(DofModel::Coupled,
                                                               DofModel::TorsionOnly)),
-                         [](const auto& info) {
-                           std::string s = ToString(std::get<1>(info.param));
-                           for (char& c : s) c = c == '-' ? '_' : c;
-                           return "N" + std::to_string(std::get<0>(info.param)) + "_" + s;
-                         });
+                         test::SizeDofParamName());
 
 TEST(Alternating, RandomMistuningCouplesEverything) {
   // The same check must fail for a generic mistuning (the test above can discriminate).

@@ -10,6 +10,7 @@
 
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/forced_response.hpp"
+#include "support/test_names.hpp"
 #include "test_models.hpp"
 
 namespace bladerow {
@@ -104,11 +105,7 @@ TEST_P(EquationsOfMotion, ResponsesSatisfyEquation7WithWake) {
 INSTANTIATE_TEST_SUITE_P(AllDofs, EquationsOfMotion,
                          ::testing::Values(DofModel::Coupled, DofModel::TorsionOnly,
                                            DofModel::BendingOnly),
-                         [](const auto& info) {
-                           std::string s = ToString(info.param);
-                           for (char& c : s) c = c == '-' ? '_' : c;
-                           return s;
-                         });
+                         test::DofParamName());
 
 }  // namespace
 }  // namespace bladerow

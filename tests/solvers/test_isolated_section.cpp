@@ -8,6 +8,7 @@
 
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/tuned.hpp"
+#include "support/test_names.hpp"
 #include "test_models.hpp"
 
 namespace bladerow {
@@ -17,7 +18,7 @@ using test::cd;
 
 /// Roots of det([[mu + l_hh, mu x + l_ha], [mu x + l_ah, mu r^2 + l_aa]] - gamma diag(G_Kh, G_Ka)).
 std::vector<cd> section_roots(const BladeProperties& b, double omega0, double k, DofModel dof) {
-  const AeroCoefficients c = test::theodorsen(k, b.a);
+  const AeroCoefficients c = test::isolated_airfoil(k, b.a);
   const cd gkh = b.mu * std::pow(b.omega_h / omega0, 2) * cd(1.0, 2.0 * b.zeta_h);
   const cd gka = b.mu * b.r_alpha * b.r_alpha * std::pow(b.omega_alpha / omega0, 2) *
                  cd(1.0, 2.0 * b.zeta_alpha);
@@ -60,11 +61,7 @@ TEST_P(IsolatedSection, RowIsUnionOfSections) {
 INSTANTIATE_TEST_SUITE_P(AllDofs, IsolatedSection,
                          ::testing::Values(DofModel::Coupled, DofModel::TorsionOnly,
                                            DofModel::BendingOnly),
-                         [](const auto& info) {
-                           std::string s = ToString(info.param);
-                           for (char& c : s) c = c == '-' ? '_' : c;
-                           return s;
-                         });
+                         test::DofParamName());
 
 TEST(IsolatedSection, TunedRowIsTheTypicalSectionNTimes) {
   BladeProperties b = test::nominal_blade();

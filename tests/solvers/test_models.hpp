@@ -1,6 +1,6 @@
 #pragma once
-// Shared test inputs: synthetic coefficient tables, the isolated-airfoil (Theodorsen / Sears)
-// closed form written out independently of the library, randomly mistuned rows, and the
+// Shared test inputs: synthetic coefficient tables, the isolated-airfoil table (the Theodorsen /
+// Sears closed form of support/aero_reference.hpp), randomly mistuned rows, and the
 // comparison helpers (eigenvalue sets, vectors up to scale).
 #include <Eigen/Core>
 #include <algorithm>
@@ -16,6 +16,8 @@
 #include "bladerow/solvers/eigenmode.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/random_normal.hpp"
+#include "support/aero_reference.hpp"
+#include "support/uniform.hpp"
 
 namespace bladerow::test {
 
@@ -28,17 +30,6 @@ inline std::string sci(double v) {
   os << std::scientific << v;
   return os.str();
 }
-
-/// Uniform deviates in [lo, hi) from the library's fixed generator (reproducible).
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : g_(seed) {}
-  double operator()(double lo, double hi) { return lo + (hi - lo) * (1.0 - g_.uniform()); }
-  cd complex(double scale) { return {(*this)(-scale, scale), (*this)(-scale, scale)}; }
-
- private:
-  Xoshiro256StarStar g_;
-};
 
 /// A random table with positive aerodynamic damping on the diagonal (Im l_hh, Im l_aa < 0),
 /// different for every r, about axis `axis`.
@@ -58,49 +49,17 @@ inline AeroTable random_table(int n, std::uint64_t seed, double axis = 0.0) {
   return t;
 }
 
-/// Theodorsen's C(k) = H1(k) / (H1(k) + i H0(k)), H_n = J_n - i Y_n (Hankel, second kind).
-inline cd theodorsen_c(double k) {
-  const cd h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
-  const cd h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
-  return h1 / (h1 + cd(0.0, 1.0) * h0);
-}
-
-/// The isolated typical section of aero/coefficients.hpp, written out for axis a directly.
-inline AeroCoefficients theodorsen(double k, double a) {
-  const cd i(0.0, 1.0);
-  const cd c = theodorsen_c(k);
-  const cd sears =
-      c * cd(std::cyl_bessel_j(0.0, k), -std::cyl_bessel_j(1.0, k)) + i * std::cyl_bessel_j(1.0, k);
-  AeroCoefficients out;
-  out.motion(0, 0) = 1.0 - 2.0 * i * c / k;
-  out.motion(0, 1) = -a - i / k - 2.0 * c / (k * k) - 2.0 * i * c * (0.5 - a) / k;
-  out.motion(1, 0) = -a + 2.0 * i * c * (0.5 + a) / k;
-  out.motion(1, 1) = 0.125 + a * a - i * (0.5 - a) / k + 2.0 * c * (0.5 + a) / (k * k) +
-                     2.0 * i * c * (0.5 + a) * (0.5 - a) / k;
-  out.wake(0) = -2.0 * sears / (k * k);
-  out.wake(1) = 2.0 * sears * (0.5 + a) / (k * k);
-  return out;
-}
-
 /// No interblade coupling: every r has the isolated airfoil's coefficients.
 inline AeroTable isolated_table(int n, double k, double a) {
   AeroTable t;
   t.elastic_axis = a;
-  t.per_r.assign(static_cast<std::size_t>(n), theodorsen(k, a));
+  t.per_r.assign(static_cast<std::size_t>(n), isolated_airfoil(k, a));
   return t;
 }
 
 inline BladeProperties nominal_blade() {
-  BladeProperties b;
-  b.mu = 30.0;
-  b.r_alpha = 0.5;
-  b.x_alpha = 0.05;
-  b.a = -0.1;
-  b.omega_h = 0.6;
-  b.omega_alpha = 1.0;
-  b.zeta_h = 0.005;
-  b.zeta_alpha = 0.01;
-  return b;
+  // mu, r_alpha, x_alpha, a, omega_h, omega_alpha, zeta_h, zeta_alpha (blade_properties.hpp)
+  return {30.0, 0.5, 0.05, -0.1, 0.6, 1.0, 0.005, 0.01};
 }
 
 /// Every property of every blade randomly mistuned (including the elastic axis when

@@ -1,7 +1,7 @@
 // NASA Rotor 12 (Kaza & Kielb 1981, table 1) with the library's Whitehead cascade aerodynamics:
 // the paper's figures 4, 5, 7-9 and 13 as checks on what the physics gives, with the acceptance
-// ranges of the blade-row issue. Inputs are read from examples/rotor12/fig*_inputs.txt. Every
-// measured number is printed ("[ Rotor12 ] ...") and recorded as a test property; docs/
+// ranges of the blade-row issue. Inputs are read from the shipped cases examples/rotor12/fig*.toml.
+// Every measured number is printed ("[ Rotor12 ] ...") and recorded as a test property; docs/
 // blade_row.md lists them beside the paper's.
 //
 // This file: figures 4, 5 and 7-9 (flutter); test_rotor12_response.cpp: figure 13 (forced
@@ -26,7 +26,6 @@
 #include "bladerow/structure/mistuning.hpp"
 #include "bladerow/structure/random_normal.hpp"
 #include "modal_response.hpp"
-#include "rotor12_case.hpp"
 #include "rotor12_paper.hpp"
 #include "test_models.hpp"
 
@@ -39,7 +38,7 @@ using test::ModalResponse;
 // ---- Fig. 4 -------------------------------------------------------------------------------
 
 TEST(Rotor12Fig4, TunedRowIsUnstable) {
-  const CaseInputs in("fig04_inputs.txt");
+  const ExampleCase in = example("fig04");
   const EigenResult tuned = eigen_tuned(in.tuned_row(), table_of(in));
   report("fig4_tuned_max_mu_bar", tuned.least_stable().frequency.mu_bar);
   report("fig4_tuned_least_stable_r", tuned.least_stable().dominant_r);
@@ -50,7 +49,7 @@ TEST(Rotor12Fig4, TunedRowIsUnstable) {
 }
 
 TEST(Rotor12Fig4, AboutOnePercentAlternatingMistuningStabilises) {
-  const CaseInputs in("fig04_inputs.txt");
+  const ExampleCase in = example("fig04");
   const BladeRow row = in.tuned_row();
   const AeroTable& table = table_of(in);
   double lo = 0.0, hi = 0.03;  // bisection on the sign of the largest mu_bar
@@ -66,9 +65,9 @@ TEST(Rotor12Fig4, AboutOnePercentAlternatingMistuningStabilises) {
 }
 
 TEST(Rotor12Fig4, RootLocusNarrowsAsMistuningGrows) {
-  const CaseInputs in("fig04_inputs.txt");
+  const ExampleCase in = example("fig04");
   double previous = INFINITY;
-  for (double level : in.numbers("levels")) {
+  for (double level : in.per_variant("mistuning.level")) {
     const EigenResult e = eigen_e_matrix(alternating(in.tuned_row(), level), table_of(in));
     const double width = e.modes.front().frequency.mu_bar - e.modes.back().frequency.mu_bar;
     report("fig4_mu_bar_width_at_" + std::to_string(100 * level) + "_percent", width);
@@ -80,7 +79,7 @@ TEST(Rotor12Fig4, RootLocusNarrowsAsMistuningGrows) {
 }
 
 TEST(Rotor12Fig4, SplitsIntoHighAndLowFrequencyGroupsAtOneAndAHalfPercent) {
-  const CaseInputs in("fig04_inputs.txt");
+  const ExampleCase in = example("fig04");
   const EigenResult e = eigen_e_matrix(alternating(in.tuned_row(), 0.015), table_of(in));
   std::vector<std::pair<double, int>> by_nu;
   for (const auto& m : e.modes) by_nu.emplace_back(m.frequency.nu_bar, m.dominant_r);
@@ -118,8 +117,8 @@ TEST(Rotor12Fig4, SplitsIntoHighAndLowFrequencyGroupsAtOneAndAHalfPercent) {
 // ---- Fig. 5 -------------------------------------------------------------------------------
 
 TEST(Rotor12Fig5, LeastStableModePairsRWithRPlus28) {
-  const CaseInputs in("fig05_inputs.txt");
-  for (double level : in.numbers("levels")) {
+  const ExampleCase in = example("fig05");
+  for (double level : fig5_levels(in)) {
     const EigenResult e = eigen_e_matrix(alternating(in.tuned_row(), level), table_of(in));
     const Eigenmode& m = e.least_stable();
     const double peak = m.wave_content.maxCoeff();
@@ -148,16 +147,16 @@ TEST(Rotor12Fig5, LeastStableModePairsRWithRPlus28) {
 // ---- Figs. 7-9 ----------------------------------------------------------------------------
 
 TEST(Rotor12Fig7to9, RandomMistuningStabilisesLessThanAlternatingAndLocalises) {
-  const CaseInputs in("fig07_inputs.txt");
+  const ExampleCase in = example("fig08");
   const BladeRow row = in.tuned_row();
   const AeroTable& table = table_of(in);
   const double tuned = eigen_tuned(row, table).least_stable().frequency.mu_bar;
   const double alternating_1 = max_mu(alternating(row, 0.01), table);
   std::vector<double> mu, npr;
-  for (double seed : in.numbers("seeds")) {
+  for (double seed : fig7_seeds()) {
     const BladeRow mistuned = apply_deviations(
         row, BladeField::OmegaAlpha,
-        random_normal_deviations(kN, in.number("sigma"), static_cast<std::uint64_t>(seed)));
+        random_normal_deviations(kN, fig7_sigma(in), static_cast<std::uint64_t>(seed)));
     const Eigenmode m = eigen_e_matrix(mistuned, table).least_stable();
     mu.push_back(m.frequency.mu_bar);
     npr.push_back(1.0 / inverse_participation_ratio(m.blades));  // blades effectively moving

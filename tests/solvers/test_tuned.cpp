@@ -4,6 +4,7 @@
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/forced_response.hpp"
 #include "bladerow/solvers/tuned.hpp"
+#include "support/test_names.hpp"
 #include "test_models.hpp"
 
 namespace bladerow {
@@ -53,11 +54,7 @@ INSTANTIATE_TEST_SUITE_P(Sizes, Tuned,
                                             ::testing::Values(DofModel::Coupled,
                                                               DofModel::TorsionOnly,
                                                               DofModel::BendingOnly)),
-                         [](const auto& info) {
-                           std::string s = ToString(std::get<1>(info.param));
-                           for (char& c : s) c = c == '-' ? '_' : c;
-                           return "N" + std::to_string(std::get<0>(info.param)) + "_" + s;
-                         });
+                         test::SizeDofParamName());
 
 TEST(Tuned, WaveMatricesAreDPlusGA) {
   const BladeRow row = make_tuned_row(4, test::nominal_blade(), DofModel::Coupled);

@@ -11,14 +11,8 @@ namespace {
 using cd = std::complex<double>;
 
 TEST(SectionMatrices, CoupledMatchesEquation11) {
-  BladeProperties b;
-  b.mu = 40.0;
-  b.r_alpha = 0.6;
-  b.x_alpha = 0.1;
-  b.omega_h = 0.5;
-  b.omega_alpha = 1.2;
-  b.zeta_h = 0.01;
-  b.zeta_alpha = 0.02;
+  // mu, r_alpha, x_alpha, a, omega_h, omega_alpha, zeta_h, zeta_alpha (blade_properties.hpp)
+  const BladeProperties b{40.0, 0.6, 0.1, 0.0, 0.5, 1.2, 0.01, 0.02};
   const double omega0 = 1.5;
   const SectionMatrices m = section_matrices(b, omega0, DofModel::Coupled);
   const cd gkh = 40.0 * (0.5 / 1.5) * (0.5 / 1.5) * cd(1.0, 0.02);
@@ -33,12 +27,8 @@ TEST(SectionMatrices, CoupledMatchesEquation11) {
 }
 
 TEST(SectionMatrices, SingleDofKeepsTheRightEntries) {
-  BladeProperties b;
-  b.mu = 10.0;
-  b.r_alpha = 0.5;
-  b.x_alpha = 0.2;
-  b.omega_h = 0.4;
-  b.omega_alpha = 1.0;
+  // mu, r_alpha, x_alpha, a, omega_h, omega_alpha, zeta_h, zeta_alpha (blade_properties.hpp)
+  const BladeProperties b{10.0, 0.5, 0.2, 0.0, 0.4, 1.0, 0.0, 0.0};
   const SectionMatrices t = section_matrices(b, 1.0, DofModel::TorsionOnly);
   const SectionMatrices h = section_matrices(b, 1.0, DofModel::BendingOnly);
   ASSERT_EQ(t.D.rows(), 1);
