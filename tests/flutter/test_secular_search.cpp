@@ -6,80 +6,68 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "flutter/spectral_model.hpp"
+#include "support/rotor12.hpp"
+#include "support/search_options.hpp"
 
 namespace bladerow {
 namespace {
 
-// A Rotor-12-like cascade and blade (examples/rotor12: s/c 0.534, stagger 55.6 deg in the
-// aerodynamics' convention, mu 258.5, r_alpha 0.5774, omega_h/omega0 0.357).
-CascadeGeometry geometry() {
-  CascadeGeometry g;
-  g.gap_chord = 0.534;
-  g.stagger = 55.6 * M_PI / 180.0;
-  return g;
-}
+namespace r12 = test::rotor12;
 
+/// Rotor 12 (tests/support/rotor12.hpp) with N blades, `rogues` of them at omega_alpha + 2 %,
+/// + 3 %, ... (blades 5, 12, 19, ...).
 BladeRow rogue_row(int n, DofModel dof, double zeta, int rogues) {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.omega_h = 0.357;
-  b.zeta_h = b.zeta_alpha = zeta;
-  BladeRow row = make_tuned_row(n, b, dof);
+  const BladeRow row = make_tuned_row(n, r12::blade(0.0, r12::kOmegaHRatio, zeta), dof);
   std::vector<double> dev(static_cast<std::size_t>(n), 0.0);
   for (int i = 0; i < rogues; ++i) dev[static_cast<std::size_t>((5 + 7 * i) % n)] = 0.02 + 0.01 * i;
   return apply_deviations(row, BladeField::OmegaAlpha, dev);
 }
 
-struct Case {
-  int blades, rogues;
-  DofModel dof;
-  double zeta;
-};
-
-class SecularSearch : public ::testing::TestWithParam<Case> {};
-
-TEST_P(SecularSearch, EqualsTheDenseEMatrixSearch) {
-  const Case c = GetParam();
-  const BladeRow row = rogue_row(c.blades, c.dof, c.zeta, c.rogues);
-  AeroCache aero(geometry(), c.blades, 0.0);
-  FlutterOptions o;
-  o.locus.k_min = 0.3;
-  o.locus.k_max = 1.6;
-  o.locus.k_points = 10;
+/// The searches of this file: k in [0.3, 1.6], 10 points, every crossing refined to 1e-13.
+FlutterOptions options_with(EigenBackend backend) {
+  FlutterOptions o = test::critical_search(0.3, 1.6, 10);
+  o.refine_all = true;
   o.mu_tolerance = 1e-13;
-  o.locus.eigen = make_eigen_strategy(EigenBackend::DenseEMatrix);
-  const FlutterSummary dense = find_flutter(row, aero, o);
-  o.locus.eigen = make_eigen_strategy(EigenBackend::Secular);
-  const FlutterSummary secular = find_flutter(row, aero, o);
-  EXPECT_EQ(secular.path, "secular");
-  EXPECT_TRUE(secular.all_branches);
-  EXPECT_TRUE(secular.certified);
-  ASSERT_EQ(secular.status, dense.status) << secular.FullReport() << dense.FullReport();
-  ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
-  EXPECT_NEAR(secular.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8) << secular.FullReport();
-  EXPECT_NEAR(secular.critical()->k / dense.critical()->k, 1.0, 1e-8);
-  EXPECT_EQ(secular.crossings.size(), dense.crossings.size());
+  o.locus.eigen = make_eigen_strategy(backend);
+  return o;
+}
+
+TEST(SecularSearch, EqualsTheDenseEMatrixSearch) {
+  // (N, rogue blades, model, damping): coupled damped, two rogues, torsion-only undamped.
+  const std::vector<std::tuple<int, int, DofModel, double>> rows = {
+      {12, 1, DofModel::Coupled, 0.002},
+      {16, 2, DofModel::Coupled, 0.0},
+      {24, 1, DofModel::TorsionOnly, 0.0}};
+  for (const auto& [n, rogues, dof, zeta] : rows) {
+    SCOPED_TRACE("N = " + std::to_string(n) + ", " + std::to_string(rogues) + " rogue(s)");
+    const BladeRow row = rogue_row(n, dof, zeta, rogues);
+    AeroCache aero(r12::geometry(), n, 0.0);
+    const FlutterSummary dense = find_flutter(row, aero, options_with(EigenBackend::DenseEMatrix));
+    const FlutterSummary secular = find_flutter(row, aero, options_with(EigenBackend::Secular));
+    EXPECT_EQ(secular.path, "secular");
+    EXPECT_TRUE(secular.all_branches && secular.certified);
+    ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
+    ASSERT_EQ(secular.status, dense.status) << secular.FullReport();
+    EXPECT_NEAR(secular.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8) << secular.FullReport();
+    EXPECT_NEAR(secular.critical()->k / dense.critical()->k, 1.0, 1e-8);
+    EXPECT_EQ(secular.crossings.size(), dense.crossings.size());
+  }
 }
 
 // The refinement's trial points are evaluated, not cached (aero_cache.hpp's evaluate): after a
 // search the cache holds the locus points' tables only, however many crossings were refined
 // (kept, the trial tables of the 4096-blade example took ~1 GB).
 TEST(SecularSearch, TrialTablesAreNotCached) {
-  const BladeRow row = rogue_row(12, DofModel::Coupled, 0.0, 1);
-  AeroCache aero(geometry(), 12, 0.0);
-  FlutterOptions o;
-  o.locus.k_min = 0.3;
-  o.locus.k_max = 1.6;
-  o.locus.k_points = 10;
+  AeroCache aero(r12::geometry(), 12, 0.0);
+  FlutterOptions o = options_with(EigenBackend::Automatic);
   o.keep_locus = true;
-  o.locus.eigen = make_eigen_strategy(EigenBackend::Automatic);
-  const FlutterSummary s = find_flutter(row, aero, o);
+  const FlutterSummary s = find_flutter(rogue_row(12, DofModel::Coupled, 0.0, 1), aero, o);
   ASSERT_TRUE(s.locus);
   ASSERT_GE(s.crossings.size(), 2u) << s.FullReport();
   int trials = 0;
@@ -88,16 +76,6 @@ TEST(SecularSearch, TrialTablesAreNotCached) {
   EXPECT_EQ(aero.size(), s.locus->k.size());
   EXPECT_GE(s.eigen_solves + s.local_solves, aero.evaluations());
 }
-
-INSTANTIATE_TEST_SUITE_P(Rows, SecularSearch,
-                         ::testing::Values(Case{12, 1, DofModel::Coupled, 0.002},
-                                           Case{16, 2, DofModel::Coupled, 0.0},
-                                           Case{24, 1, DofModel::TorsionOnly, 0.0}),
-                         [](const ::testing::TestParamInfo<Case>& info) {
-                           return "N" + std::to_string(info.param.blades) + "Rogues" +
-                                  std::to_string(info.param.rogues) +
-                                  (info.param.dof == DofModel::Coupled ? "Coupled" : "Torsion");
-                         });
 
 TEST(SecularSearch, AutomaticTakesItForAFewMistunedBladesAboveTheDenseLimit) {
   const EigenStrategy automatic = make_eigen_strategy(EigenBackend::Automatic);

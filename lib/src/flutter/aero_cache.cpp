@@ -37,26 +37,24 @@ AeroCache::AeroCache(const CascadeGeometry& geometry, int blades, double elastic
 
 const AeroTable& AeroCache::table(double k) {
   detail::require_positive("AeroCache::table: ", "k", k);
-  const auto found = tables_.find(k);
-  if (found != tables_.end()) {
-    ++hits_;
-    return found->second;
-  }
-  const auto start = std::chrono::steady_clock::now();
-  AeroTable table = source_(k);
-  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  ++evaluations_;
-  table.validate();
-  return tables_.emplace(k, std::move(table)).first->second;
+  if (const AeroTable* cached = find(k)) return *cached;
+  return tables_.emplace(k, compute(k)).first->second;
 }
 
 AeroTable AeroCache::evaluate(double k) {
   detail::require_positive("AeroCache::evaluate: ", "k", k);
+  if (const AeroTable* cached = find(k)) return *cached;
+  return compute(k);
+}
+
+const AeroTable* AeroCache::find(double k) {
   const auto found = tables_.find(k);
-  if (found != tables_.end()) {
-    ++hits_;
-    return found->second;
-  }
+  if (found == tables_.end()) return nullptr;
+  ++hits_;
+  return &found->second;
+}
+
+AeroTable AeroCache::compute(double k) {
   const auto start = std::chrono::steady_clock::now();
   AeroTable table = source_(k);
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -53,6 +53,9 @@ class AeroCache {
   void clear();
 
  private:
+  const AeroTable* find(double k);  ///< the cached table (a hit) or nullptr
+  AeroTable compute(double k);      ///< from the source, counted and validated
+
   AeroTableFn source_;
   std::map<double, AeroTable> tables_;
   int evaluations_ = 0;
