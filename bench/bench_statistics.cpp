@@ -1,7 +1,7 @@
 // Monte Carlo mistuning studies (statistics/study.hpp), issue 14's benchmark rows:
-//  * forced response: N = 56 coupled Rotor-12 row (examples/rotor12/fig13.toml: mu 258.5,
-//    r_alpha 0.5774, x_alpha 0, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg), every
-//    blade mistuned (sigma = 1 % on omega_alpha, normal, relative), engine order 11, k = 1.2,
+//  * forced response: N = 56 coupled Rotor-12 row (the shipped case via tests/support/rotor12.hpp:
+//    mu 258.5, r_alpha 0.5774, x_alpha 0, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6),
+//    every blade mistuned (sigma = 1 % on omega_alpha, normal, relative), engine order 11, k = 1.2,
 //    true peaks over omega/omega0 in [0.95, 1.05] (201 uniform points + 5 around every
 //    resonance, 8 golden sections);
 //  * least stable mu_bar and 1/IPR at k = 0.5, same row.
@@ -15,6 +15,7 @@
 
 #include "bladerow/bladerow.hpp"
 #include "bladerow/statistics/study.hpp"
+#include "support/rotor12.hpp"
 
 namespace {
 
@@ -24,19 +25,9 @@ constexpr int kBlades = 56;
 constexpr int kStudySamples = 24;
 
 StudySpec rotor12_spec(SpectrumBackend backend, bool response) {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.x_alpha = 0.0;
-  b.a = 0.0;
-  b.omega_h = 0.357;
-  b.omega_alpha = 1.0;
-  CascadeGeometry g;
-  g.gap_chord = 0.534;
-  g.stagger = 55.6 * 3.14159265358979323846 / 180.0;
   StudySpec s;
-  s.tuned = make_tuned_row(kBlades, b, DofModel::Coupled);
-  s.aero = AeroSource::whitehead(g);
+  s.tuned = make_tuned_row(kBlades, test::rotor12::blade(), DofModel::Coupled);
+  s.aero = AeroSource::whitehead(test::rotor12::geometry());
   PropertyModel p;
   p.field = BladeField::OmegaAlpha;
   s.model.properties.push_back(p);
@@ -103,19 +94,12 @@ void BM_LeastStableStudy(benchmark::State& state) {
 
 BENCHMARK(BM_ResponseSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeastStableSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ResponseStudy)
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Iterations(2);
-BENCHMARK(BM_LeastStableStudy)
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 2})
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime()
-    ->Iterations(2);
+// (backend, threads): lapack on 1 and 2 threads, eigen on 2; two iterations of wall time.
+static void study_runs(benchmark::internal::Benchmark* b) {
+  b->Args({0, 1})->Args({0, 2})->Args({1, 2});
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+}
+BENCHMARK(BM_ResponseStudy)->Apply(study_runs);
+BENCHMARK(BM_LeastStableStudy)->Apply(study_runs);
 
 BENCHMARK_MAIN();

@@ -1,32 +1,23 @@
 #pragma once
-// Rows and specs of the statistics tests: NASA Rotor 12 blades (examples/rotor12/fig13.toml:
-// mu 258.5, r_alpha 0.5774, x_alpha 0, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg
-// from the axial direction) on fewer blades, and the dense references' direct tables.
+// Rows and specs of the statistics tests: NASA Rotor 12 blades (read from the shipped
+// examples/rotor12 case by tests/support/rotor12.hpp: mu 258.5, r_alpha 0.5774, x_alpha 0, a 0,
+// omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg) on fewer blades, and the dense references'
+// direct tables.
 #include <cmath>
 
 #include "bladerow/bladerow.hpp"
 #include "bladerow/statistics/study.hpp"
+#include "support/rotor12.hpp"
 
 namespace bladerow::stats_test {
 
 inline CascadeGeometry rotor12_geometry() {
-  CascadeGeometry g;
-  g.gap_chord = 0.534;
-  g.stagger = 55.6 * 3.14159265358979323846 / 180.0;
-  return g;
+  return test::rotor12::geometry();
 }
 
+/// The shipped Rotor-12 blade (tests/support/rotor12.hpp) with zeta_h = zeta_alpha = zeta.
 inline BladeProperties rotor12_blade(double zeta = 0.0) {
-  BladeProperties b;
-  b.mu = 258.5;
-  b.r_alpha = 0.5774;
-  b.x_alpha = 0.0;
-  b.a = 0.0;
-  b.omega_h = 0.357;
-  b.omega_alpha = 1.0;
-  b.zeta_h = zeta;
-  b.zeta_alpha = zeta;
-  return b;
+  return test::rotor12::blade(0.0, test::rotor12::kOmegaHRatio, zeta);
 }
 
 inline AeroTable direct_table(int n, double k) {
