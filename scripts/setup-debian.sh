@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # plots and reference-data generators
   python3-numpy python3-matplotlib python3-scipy
+  # Python bindings (python/, tests/python: Debian's /usr/bin/python3, pybind11, pytest)
+  python3-dev pybind11-dev python3-pytest
   # formatting (.clang-format at the repository root)
   clang-format
 )
