@@ -46,6 +46,33 @@ if(BLADEROW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
+# ---- Python bindings (python/, issue 17) ---------------------------------------
+# Debian's interpreter when it exists (a pyenv python3 first on PATH lacks numpy). Off by
+# default in the sanitizer build: an ASan-instrumented extension needs libasan preloaded into
+# python. pybind11 is looked for only when the interpreter's development files are there.
+set(_bladerow_python_found OFF)
+if(PROJECT_IS_TOP_LEVEL)
+  if(EXISTS /usr/bin/python3 AND NOT DEFINED Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3.7 QUIET COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG QUIET)
+    if(pybind11_FOUND AND NOT BLADEROW_SANITIZE)
+      set(_bladerow_python_found ON)
+    endif()
+  endif()
+endif()
+option(BLADEROW_BUILD_PYTHON "Build the Python module (python/)" ${_bladerow_python_found})
+if(BLADEROW_BUILD_PYTHON)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "BLADEROW_BUILD_PYTHON: pybind11 / Python development files not found "
+                        "(Debian: python3-dev pybind11-dev)")
+  endif()
+  add_subdirectory(python)
+endif()
+
 # ---- install / export -------------------------------------------------------
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

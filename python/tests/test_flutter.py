@@ -1,0 +1,79 @@
+"""The flutter search through the bindings against the C++ tool and the dense E-matrix path."""
+import math
+
+import numpy as np
+import pytest
+
+import bladerow as br
+from conftest import case_text, read_csv, rotor12_row, run_case
+
+
+@pytest.mark.parametrize("level, path", [(0.0, "tuned"), (0.01, "periodic")])
+def test_flutter_speed_equals_cpp_tool(tmp_path, geometry, level, path):
+    # Fig. 6's row (torsion only) through `bladerow run` and through the bindings.
+    mistuning = f'[mistuning]\nkind = "alternating"\nlevel = {level}'
+    out = run_case(tmp_path, case_text(56, "torsion-only", "[flutter]\nk_min = 0.2\nk_max = 1.5\n"
+                                       "k_points = 30", mistuning))
+    cpp = read_csv(out / "flutter.csv")[0]
+    problem = br.Problem(rotor12_row(56, level=level), geometry, k_range=(0.2, 1.5, 30))
+    result = br.solve_flutter(problem)
+    assert result.status == "converged" and result.usable and result.is_solution_usable()
+    assert result.search.status == "flutter" == cpp["status"]
+    assert result.search.path == path and result.search.certified
+    assert result.flutter_speed == pytest.approx(float(cpp["V_F"]), rel=1e-9)
+    critical = result.search.critical
+    assert critical.k == pytest.approx(float(cpp["k_F"]), rel=1e-9)
+    assert critical.dominant_r == int(cpp["dominant_r"])
+    assert math.isclose(critical.speed, critical.nu_bar / critical.k, rel_tol=1e-15)
+
+
+def test_fast_path_equals_dense_e_matrix(geometry):
+    # 1 % alternating, 8 blades coupled: the periodic blocks vs the E-matrix reference.
+    row = br.mistune(rotor12_row(8, dof="coupled"), "alternating", level=0.01)
+    speeds = {}
+    for method in ("automatic", "dense-e-matrix"):
+        problem = br.Problem(row, br.CascadeGeometry(0.534, stagger_deg=55.6),
+                             k_range=(0.2, 1.5, 30))
+        result = br.solve_flutter(problem, method=method, keep_locus=True)
+        assert result.usable, result.message
+        speeds[method] = result.flutter_speed
+        locus = result.search.locus
+        assert locus.mu_bar.shape == (locus.k.size, locus.branches) == locus.gamma.shape
+        assert locus.gamma.dtype == np.complex128 and locus.branches == 16
+    assert speeds["automatic"] == pytest.approx(speeds["dense-e-matrix"], rel=1e-7)
+
+
+def test_stable_range_and_bad_method(geometry):
+    damped = br.Problem(rotor12_row(8, zeta_alpha=0.002), geometry, k_range=(1.2, 1.5, 10))
+    result = br.solve_flutter(damped)
+    assert result.search.status == "stable-over-range" and result.flutter_speed is None
+    assert result.search.critical is None
+    with pytest.raises(ValueError, match="automatic"):
+        br.solve_flutter(damped, method="fastest")
+    schur = br.solve_flutter(damped, method="schur")
+    assert schur.status == "invalid-input" and "method" in schur.message and not schur.usable
+
+
+def test_problem_errors(geometry):
+    row = rotor12_row(8)
+    with pytest.raises(ValueError, match="k_min"):
+        br.Problem(row, geometry, k_range=(-1.0, 1.5, 30))
+    with pytest.raises(ValueError, match="geometry"):
+        br.Problem(row)
+
+
+def test_user_tables_callback(geometry):
+    # A Python source of tables (the same Whitehead numbers) gives the same flutter speed.
+    row = rotor12_row(8, level=0.01)
+    ref = br.solve_flutter(br.Problem(row, geometry, k_range=(0.2, 1.5, 30)))
+    user = br.Problem(row, tables=lambda k: br.cascade_coefficients_all(geometry, k, 8),
+                      k_range=(0.2, 1.5, 30))
+    got = br.solve_flutter(user)
+    assert user.aero == "python tables" and got.usable, got.message
+    assert got.flutter_speed == pytest.approx(ref.flutter_speed, rel=1e-8)
+
+    def broken(k):
+        raise RuntimeError("no table here")
+
+    failed = br.solve_flutter(br.Problem(row, tables=broken, k_range=(0.2, 1.5, 30)))
+    assert failed.status == "failed" and "no table here" in failed.message
