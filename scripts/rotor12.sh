@@ -44,6 +44,24 @@ rm -rf "$out"
 mv "$tmp" "$out"
 trap - EXIT
 
+# The Python module (README "Python"), when CMake found Python's development files and pybind11
+# (BLADEROW_BUILD_PYTHON): built and installed where Debian's /usr/bin/python3 imports it, i.e.
+# /usr/local/lib/python3.X/dist-packages as root (`cmake --install --component python`: the
+# module and its .pyi stub, nothing else), else the user's site-packages (the same two files).
+pymsg=""
+if grep -q '^BLADEROW_BUILD_PYTHON:BOOL=ON' "$build/CMakeCache.txt"; then
+  cmake --build "$build" -j"$jobs" --target bladerow_python >/dev/null
+  if [ "$(id -u)" -eq 0 ]; then
+    cmake --install "$build" --component python --prefix /usr/local >/dev/null
+    pydir=/usr/local/$(sed -n 's/^BLADEROW_PYTHON_INSTALL_DIR:STRING=//p' "$build/CMakeCache.txt")
+  else
+    pydir=$(/usr/bin/python3 -m site --user-site)
+    mkdir -p "$pydir"
+    cp "$build"/python/bladerow.cpython-*.so "$build/python/bladerow.pyi" "$pydir/"
+  fi
+  pymsg="Python module: import bladerow ($(/usr/bin/python3 -c 'import bladerow; print(bladerow.__version__)'), installed in $pydir)"
+fi
+
 # Headline numbers (the tables hold the rest).
 echo
 echo "Flutter speed V_F/(b omega0), fig. 6 (torsion only, alternating mistuning level):"
@@ -62,3 +80,4 @@ done
 echo
 echo "Rotor 12 results in $out/ (one folder per case), figures in $out/figures/:"
 ls -1 "$out/figures"
+[ -z "$pymsg" ] || { echo; echo "$pymsg"; }
