@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "aero_request.hpp"
 #include "args.hpp"
 #include "bladerow/aero/admissible_domain.hpp"
 #include "bladerow/aero/whitehead.hpp"
@@ -87,48 +88,65 @@ ArgParser make_parser() {
 
 }  // namespace
 
-int run_aero(const std::vector<std::string>& args, std::ostream& out) {
+AeroRequest read_aero_request(const std::vector<std::string>& args, std::string* help) {
   ArgParser p = make_parser();
   p.parse(args);
+  AeroRequest q;
   if (p.help_requested()) {
-    p.print_help(out);
-    return kExitOk;
+    q.help = true;
+    if (help != nullptr) {
+      std::ostringstream os;
+      p.print_help(os);
+      *help = os.str();
+    }
+    return q;
   }
-
-  CascadeGeometry geometry;
-  geometry.gap_chord = p.real("--gap-chord");
-  const double stagger_deg = p.real("--stagger");
-  geometry.stagger = stagger_deg * kDegree;
-  const double k = p.real("--k");
-  const double axis = p.real("--axis");
-  AeroOptions options;
+  q.geometry.gap_chord = p.real("--gap-chord");
+  q.stagger_deg = p.real("--stagger");
+  q.geometry.stagger = q.stagger_deg * kDegree;
+  q.k = p.real("--k");
+  q.axis = p.real("--axis");
   if (p.has("--terms")) {
-    options.terms = static_cast<int>(p.integer("--terms", 0, 1 << 20));  // range: below
+    q.options.terms = static_cast<int>(p.integer("--terms", 0, 1 << 20));  // range: below
   }
-
   if (p.has("--blades") == p.has("--beta"))
     throw UsageError(
         "bladerow aero: give exactly one of --blades N and --beta DEG "
         "(see 'bladerow aero --help')");
-  const long blades = p.has("--blades") ? p.integer("--blades", 1, kMaxBlades) : 1;
-  const double beta_deg = p.has("--beta") ? p.real("--beta") : 0.0;
+  q.single_beta = p.has("--beta");
+  q.blades = q.single_beta ? 1 : p.integer("--blades", 1, kMaxBlades);
+  q.beta_deg = q.single_beta ? p.real("--beta") : 0.0;
   // The library's admissible domain, up front, naming the option.
-  if (const DomainCheck check = check_aero_domain(geometry, k, axis, options); !check) {
+  if (const DomainCheck check = check_aero_domain(q.geometry, q.k, q.axis, q.options); !check) {
     const std::string name = option_of(check.field);
     p.require(false, name, check.message);
   }
+  return q;
+}
+
+int run_aero(const std::vector<std::string>& args, std::ostream& out) {
+  std::string help;
+  const AeroRequest q = read_aero_request(args, &help);
+  if (q.help) {
+    out << help;
+    return kExitOk;
+  }
+  const CascadeGeometry& geometry = q.geometry;
+  const double k = q.k, axis = q.axis, beta_deg = q.beta_deg;
+  const long blades = q.blades;
+  const AeroOptions& options = q.options;
 
   std::ostringstream csv;  // written out only once every row is computed
   csv << kHeader << "\n";
   std::vector<AeroCoefficients> rows;
-  if (p.has("--beta")) {
+  if (q.single_beta) {
     rows.push_back(cascade_coefficients(geometry, k, beta_deg * kDegree, axis, options));
   } else {
     rows = cascade_coefficients_all(geometry, k, static_cast<int>(blades), axis, options);
   }
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const double beta_r =
-        p.has("--beta") ? beta_deg : 360.0 * static_cast<double>(r) / static_cast<double>(blades);
+        q.single_beta ? beta_deg : 360.0 * static_cast<double>(r) / static_cast<double>(blades);
     if (!finite(rows[r])) {
       std::ostringstream os;
       os << "the coefficients at beta = " << beta_r
