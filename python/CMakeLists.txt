@@ -9,11 +9,11 @@
 # NO_EXTRAS: no link-time optimisation and no stripping (LTO would move the compile time into
 # one serial link step; the module calls the static library, which is not LTO-compiled).
 pybind11_add_module(bladerow_python MODULE NO_EXTRAS
-  src/module.cpp src/bind_model.cpp src/bind_aero.cpp src/bind_results.cpp src/bind_analysis.cpp)
+  src/module.cpp src/bind_model.cpp src/bind_aero.cpp src/bind_results.cpp src/bind_analysis.cpp
+  src/bind_statistics.cpp)
 set_target_properties(bladerow_python PROPERTIES OUTPUT_NAME bladerow
                       CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(bladerow_python PRIVATE bladerow::bladerow bladerow_warnings)
-target_compile_definitions(bladerow_python PRIVATE BLADEROW_VERSION_STRING="${PROJECT_VERSION}")
 configure_file(bladerow.pyi ${CMAKE_CURRENT_BINARY_DIR}/bladerow.pyi COPYONLY)
 
 # Relative to the prefix: /usr/local/lib/python3.11/dist-packages for the default prefix, a

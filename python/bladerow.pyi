@@ -195,3 +195,19 @@ def solve_forced_response(problem: Problem, k: float, engine_order: int, omega_r
 def solve_response_sweep(problem: Problem, k: float, engine_order: int,
                          omega_ratios: Optional[Sequence[float]] = None,
                          amplitude: complex = 1.0, method: str = "automatic") -> SweepResult: ...
+
+class StudyResult(Summary):
+    # columns: level, sample, seed (uint64), quantity, R, k, value, blade, omega_ratio,
+    # status, message (statistics/sample_record.hpp)
+    records: dict
+    threads: int
+
+def run_study(tuned: BladeRow, geometry: CascadeGeometry, properties: Sequence[dict],
+              levels: Sequence[float], samples: int, seed: int = 0,
+              modes_k: Optional[float] = None,
+              flutter_range: Optional[Tuple[float, float, int]] = None,
+              response: Optional[Tuple[float, Sequence[int], Tuple[float, float, int]]] = None,
+              threads: int = 1, correlation: Optional[FloatArray] = None) -> StudyResult: ...
+def sample_seed(seed: int, sample: int) -> int: ...
+def sample_row(tuned: BladeRow, properties: Sequence[dict], sigma: float,
+               sample_seed: int) -> BladeRow: ...

@@ -27,6 +27,7 @@ void init_model(py::module_& m);
 void init_aero(py::module_& m);
 void init_results(py::module_& m);
 void init_analysis(py::module_& m);
+void init_statistics(py::module_& m);
 
 /// The Eigen matrix moved to the heap, viewed by NumPy (column-major strides), freed with
 /// the capsule that is the array's base: no copy of the solver's buffer.

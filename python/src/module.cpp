@@ -40,4 +40,5 @@ PYBIND11_MODULE(bladerow, m) {
   bladerow::python::init_aero(m);
   bladerow::python::init_results(m);
   bladerow::python::init_analysis(m);
+  bladerow::python::init_statistics(m);
 }
