@@ -62,9 +62,9 @@ def test_ctrl_c_interrupts_a_long_evaluation(geometry):
     # ~10^4 points (about a second); SIGINT after 0.1 s must stop it with KeyboardInterrupt.
     k = np.linspace(0.3, 1.5, 20000)
     timer = threading.Timer(0.1, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
+            timer.start()
             br.cascade_coefficients(geometry, k, 1.0)
     finally:
         timer.cancel()
