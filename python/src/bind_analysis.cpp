@@ -11,9 +11,31 @@
 namespace bladerow::python {
 namespace {
 
+/// Set by a Python table callback on the solving thread when Ctrl-C came in (a
+/// KeyboardInterrupt inside the callback, or a signal pending before it): the solve ends
+/// through the library's failure path, and the call raises KeyboardInterrupt instead of
+/// returning that status.
+thread_local bool t_interrupted = false;
+
+/// Runs `solve` without the GIL; raises KeyboardInterrupt when a callback saw Ctrl-C.
+template <typename Solve>
+auto without_gil(Solve solve) {
+  t_interrupted = false;
+  auto result = [&] {
+    py::gil_scoped_release release;
+    return solve();
+  }();
+  if (t_interrupted) {
+    t_interrupted = false;
+    PyErr_SetNone(PyExc_KeyboardInterrupt);
+    throw py::error_already_set();
+  }
+  return result;
+}
+
 /// A user's table source: fn(k) -> (N, 6) complex array (COEFFICIENTS order) about blade 0's
-/// elastic axis. Called with the GIL re-acquired from the solver's thread; a Python error
-/// becomes the solve's Failed status with its message.
+/// elastic axis. Called with the GIL re-acquired from the solver's thread, after a check for
+/// Ctrl-C; another Python error becomes the solve's Failed status with its message.
 AeroSource python_tables(py::function fn, double elastic_axis) {
   std::shared_ptr<py::function> held(new py::function(std::move(fn)), [](py::function* f) {
     py::gil_scoped_acquire gil;
@@ -23,6 +45,7 @@ AeroSource python_tables(py::function fn, double elastic_axis) {
       [held, elastic_axis](double k) {
         py::gil_scoped_acquire gil;
         try {
+          if (PyErr_CheckSignals() != 0) throw py::error_already_set();
           auto a = py::array_t<cplx, py::array::c_style | py::array::forcecast>::ensure((*held)(k));
           if (!a || a.ndim() != 2 || a.shape(1) != 6) {
             throw std::invalid_argument("aero tables callback: must return an (N, 6) array");
@@ -37,6 +60,7 @@ AeroSource python_tables(py::function fn, double elastic_axis) {
           }
           return t;
         } catch (py::error_already_set& e) {
+          if (e.matches(PyExc_KeyboardInterrupt)) t_interrupted = true;
           throw std::runtime_error(std::string("aero tables callback: ") + e.what());
         }
       },
@@ -111,8 +135,7 @@ void bind_calls(py::module_& m) {
         AnalysisOptions o = options(method, 10);
         o.flutter.keep_locus = keep_locus;
         o.flutter.mu_tolerance = mu_tolerance;
-        py::gil_scoped_release release;
-        return solve_flutter(p, o);
+        return without_gil([&] { return solve_flutter(p, o); });
       },
       py::arg("problem"), py::arg("method") = "automatic", py::arg("keep_locus") = false,
       py::arg("mu_tolerance") = 1e-10,
@@ -123,8 +146,7 @@ void bind_calls(py::module_& m) {
       "solve_all_modes",
       [](Problem& p, double k, const std::string& method) {
         const AnalysisOptions o = options(method, 10);
-        py::gil_scoped_release release;
-        return solve_all_modes(p, k, o);
+        return without_gil([&] { return solve_all_modes(p, k, o); });
       },
       py::arg("problem"), py::arg("k"), py::arg("method") = "automatic",
       "Every eigenvalue gamma and mode at reduced frequency k, least stable first.");
@@ -132,8 +154,7 @@ void bind_calls(py::module_& m) {
       "solve_least_stable",
       [](Problem& p, double k, int count, const std::string& method) {
         const AnalysisOptions o = options(method, count);
-        py::gil_scoped_release release;
-        return solve_least_stable(p, k, o);
+        return without_gil([&] { return solve_least_stable(p, k, o); });
       },
       py::arg("problem"), py::arg("k"), py::arg("count") = 10, py::arg("method") = "automatic",
       "The `count` least stable modes at k ('uncertified': no Bauer-Fike proof of the rest).");
@@ -142,8 +163,9 @@ void bind_calls(py::module_& m) {
       [](Problem& p, double k, int engine_order, double omega_ratio, cplx amplitude,
          const std::string& method) {
         const AnalysisOptions o = options(method, 10);
-        py::gil_scoped_release release;
-        return solve_forced_response(p, k, {engine_order, amplitude}, omega_ratio, o);
+        return without_gil([&] {
+          return solve_forced_response(p, k, {engine_order, amplitude}, omega_ratio, o);
+        });
       },
       py::arg("problem"), py::arg("k"), py::arg("engine_order"), py::arg("omega_ratio"),
       py::arg("amplitude") = cplx{1.0}, py::arg("method") = "automatic",
@@ -154,9 +176,10 @@ void bind_calls(py::module_& m) {
          cplx amplitude, const std::string& method) {
         const AnalysisOptions o = options(method, 10);
         const WakeExcitation w{engine_order, amplitude};
-        py::gil_scoped_release release;
-        return ratios ? solve_response_sweep(p, k, w, *ratios, o)
-                      : solve_response_sweep(p, k, w, o);
+        return without_gil([&] {
+          return ratios ? solve_response_sweep(p, k, w, *ratios, o)
+                        : solve_response_sweep(p, k, w, o);
+        });
       },
       py::arg("problem"), py::arg("k"), py::arg("engine_order"),
       py::arg("omega_ratios") = py::none(), py::arg("amplitude") = cplx{1.0},

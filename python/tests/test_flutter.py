@@ -77,3 +77,25 @@ def test_user_tables_callback(geometry):
 
     failed = br.solve_flutter(br.Problem(row, tables=broken, k_range=(0.2, 1.5, 30)))
     assert failed.status == "failed" and "no table here" in failed.message
+
+
+def test_ctrl_c_in_a_table_callback_raises_keyboard_interrupt(geometry):
+    # Ctrl-C while a Python table source runs ends the solve and raises KeyboardInterrupt
+    # (not a 'failed' status); the problem stays usable afterwards.
+    import os
+    import signal
+
+    calls = []
+
+    def tables(k):
+        calls.append(k)
+        if len(calls) == 3:
+            os.kill(os.getpid(), signal.SIGINT)
+        return br.cascade_coefficients_all(geometry, k, 8)
+
+    problem = br.Problem(rotor12_row(8, level=0.01), tables=tables, k_range=(0.2, 1.5, 30))
+    with pytest.raises(KeyboardInterrupt):
+        br.solve_flutter(problem)
+    assert 3 <= len(calls) <= 4
+    again = br.solve_all_modes(problem, 0.642)
+    assert again.usable
