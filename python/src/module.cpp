@@ -24,7 +24,8 @@ PYBIND11_MODULE(bladerow, m) {
       "  gamma = (omega0/omega)^2, i/sqrt(gamma) = mu_bar + i nu_bar, mu_bar > 0 unstable;\n"
       "  flutter speed V_F/(b omega0) = nu_bar_F / k_F (eq. 13); omega0 = mean omega_alpha.\n"
       "Arrays: complex128 where complex, float64 otherwise. The solve_* calls release the GIL;\n"
-      "Ctrl-C during one is delivered when it returns (KeyboardInterrupt, result dropped);\n"
+      "Ctrl-C during one is delivered when it returns (KeyboardInterrupt, result dropped; on\n"
+      "Python tables at the next table);\n"
       "cascade_coefficients / cascade_coefficients_all over arrays check for it between points.";
   m.attr("__version__") = bladerow::version();
   py::register_exception<bladerow::SingularSystemError>(m, "SingularSystemError",
