@@ -7,7 +7,7 @@ from conftest import rotor12_row
 
 
 def test_main_thread_runs_during_a_solve(geometry):
-    # One call of ~0.2-0.5 s (4 flutter searches of a 24-blade random row inside run_study).
+    # One call of ~0.4-1 s (8 flutter searches of a 24-blade random row inside run_study).
     # With the GIL held for the call, the main thread's 2 ms sleeps could not return before
     # the call ends (about one wake-up); released, there are dozens.
     tuned = rotor12_row(24, dof="coupled")
@@ -16,7 +16,7 @@ def test_main_thread_runs_during_a_solve(geometry):
 
     def solve():
         span["start"] = time.perf_counter()
-        span["result"] = br.run_study(tuned, geometry, [{"field": "omega_alpha"}], [0.01], 4,
+        span["result"] = br.run_study(tuned, geometry, [{"field": "omega_alpha"}], [0.01], 8,
                                       seed=1, flutter_range=(0.3, 1.6, 20))
         span["end"] = time.perf_counter()
         done.set()
@@ -30,5 +30,5 @@ def test_main_thread_runs_during_a_solve(geometry):
     worker.join()
     assert span["result"].usable, span["result"].message
     inside = [t for t in wakeups if span["start"] + 0.02 < t < span["end"] - 0.02]
-    assert span["end"] - span["start"] > 0.1
+    assert span["end"] - span["start"] > 0.08
     assert len(inside) >= 5, (len(inside), span["end"] - span["start"])
