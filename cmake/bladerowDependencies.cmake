@@ -54,3 +54,24 @@ if(NOT TARGET bladerow_dep::lapack)
   set_target_properties(bladerow_dep::lapack PROPERTIES
     INTERFACE_LINK_LIBRARIES "${BLADEROW_OPENBLAS_LIBRARY}")
 endif()
+
+# Optional MPI (issue 14: studies split over ranks, lib/include/bladerow/statistics/study_mpi.hpp):
+# BLADEROW_WITH_MPI defaults to ON when an MPI C++ toolchain is found (Debian: libopenmpi-dev
+# openmpi-bin), OFF otherwise; the library builds and works without it (one rank). PRIVATE like
+# the rest: mpi.h is not reachable from lib/include/bladerow/. The installed bladerowConfig.cmake
+# sets BLADEROW_WITH_MPI to the build's value before including this file, so a consumer of the
+# static library finds MPI too (bladerow_dep::mpi -> MPI::MPI_CXX).
+if(NOT DEFINED BLADEROW_WITH_MPI)
+  find_package(MPI QUIET COMPONENTS CXX)
+  option(BLADEROW_WITH_MPI "MPI for run_study_mpi (statistics/study_mpi.hpp)" ${MPI_CXX_FOUND})
+endif()
+if(BLADEROW_WITH_MPI AND NOT TARGET bladerow_dep::mpi)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "bladerow: BLADEROW_WITH_MPI is ON but no MPI was found; "
+                        "on Debian: apt-get install libopenmpi-dev openmpi-bin "
+                        "(or configure with -DBLADEROW_WITH_MPI=OFF)")
+  endif()
+  add_library(bladerow_dep::mpi INTERFACE IMPORTED)
+  set_target_properties(bladerow_dep::mpi PROPERTIES INTERFACE_LINK_LIBRARIES MPI::MPI_CXX)
+endif()

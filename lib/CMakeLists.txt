@@ -15,4 +15,8 @@ target_link_libraries(bladerow PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:bl
 include(${PROJECT_SOURCE_DIR}/cmake/bladerowDependencies.cmake)
 target_link_libraries(bladerow PRIVATE bladerow_dep::fftw3 bladerow_dep::klu bladerow_dep::arpack
                                        bladerow_dep::lapack Threads::Threads)
+if(BLADEROW_WITH_MPI)  # optional (cmake/bladerowDependencies.cmake): src/statistics/study_mpi*.cpp
+  target_link_libraries(bladerow PRIVATE bladerow_dep::mpi)
+  target_compile_definitions(bladerow PRIVATE BLADEROW_HAVE_MPI=1)
+endif()
 set_target_properties(bladerow PROPERTIES POSITION_INDEPENDENT_CODE ON)

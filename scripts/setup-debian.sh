@@ -13,6 +13,8 @@ packages=(
   # libblas.so.3 / liblapack.so.3 that ARPACK loads.
   libeigen3-dev libsuitesparse-dev libfftw3-dev libarpack2-dev libopenblas-serial-dev
   libtomlplusplus-dev
+  # MPI (optional, BLADEROW_WITH_MPI: Monte Carlo studies over ranks, statistics/study_mpi.hpp)
+  libopenmpi-dev openmpi-bin
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # plots and reference-data generators

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/statistics/least_stable_mode.hpp"
@@ -98,6 +99,47 @@ TEST(SampleQuantities, LeastStableModeEqualsTheDenseEMatrixMode) {
       }
     }
   }
+}
+
+bool same_matrix(const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(std::complex<double>) * a.size()) == 0;
+}
+
+// The aerodynamic part assembled once (PhysicalAero, as a study does) gives the same bits as
+// the full assembly of every sample (which the two tests above check against the E-matrix).
+TEST(SampleQuantities, CachedAerodynamicsGiveTheFullAssemblysBits) {
+  const int n = 6;
+  const double k = 0.9;
+  const AeroTable table = direct_table(n, k);
+  for (const DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly, DofModel::BendingOnly}) {
+    const BladeRow tuned = make_tuned_row(n, rotor12_blade(0.003), dof);
+    const PhysicalAero aero = physical_aero(tuned, table, k);
+    RandomModel m = omega_alpha_model();
+    PropertyModel mass;
+    mass.field = BladeField::Mu;
+    m.properties.push_back(mass);
+    const BladeRow row = sample_row(tuned, m, 0.03, sample_seed(3, 2));
+    EXPECT_TRUE(aero.fits(row));
+    const RowSpectrum full = row_spectrum(row, table, k, SpectrumBackend::Lapack, true);
+    const RowSpectrum cached = row_spectrum(row, table, aero, SpectrumBackend::Lapack, true);
+    EXPECT_TRUE(same_matrix(full.system.op.dense(), cached.system.op.dense())) << ToString(dof);
+    EXPECT_TRUE(same_matrix(full.system.wake_rhs, cached.system.wake_rhs));
+    EXPECT_TRUE(same_matrix(full.system.to_blades, cached.system.to_blades));
+    EXPECT_TRUE(same_matrix(full.system.to_waves, cached.system.to_waves));
+    EXPECT_TRUE(same_matrix(full.gamma, cached.gamma));
+    EXPECT_TRUE(same_matrix(full.modal_wake, cached.modal_wake));
+    EXPECT_EQ(cached.k, k);
+  }
+  // A row it does not fit (a mistuned elastic axis) is assembled in full.
+  const BladeRow tuned = make_tuned_row(n, rotor12_blade(0.003), DofModel::Coupled);
+  BladeRow axes = tuned;
+  axes.blades[2].a = 0.05;
+  const PhysicalAero aero = physical_aero(tuned, table, k);
+  EXPECT_FALSE(aero.fits(axes));
+  EXPECT_TRUE(same_matrix(row_spectrum(axes, table, k, SpectrumBackend::Eigen, false).gamma,
+                          row_spectrum(axes, table, aero, SpectrumBackend::Eigen, false).gamma));
+  EXPECT_THROW(physical_aero(axes, table, k), std::invalid_argument);
 }
 
 // Whitehead (1966): one DOF per blade, frequency mistuning, equal modal damping in every wave

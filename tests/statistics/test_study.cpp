@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <map>
 
 #include "bladerow/aero/aero_interpolant.hpp"
@@ -18,40 +17,7 @@ namespace {
 
 using namespace stats_test;
 
-constexpr int kBlades = 6;
-
-StudySpec full_spec() {
-  StudySpec s = rotor12_spec(kBlades, DofModel::Coupled, 0.002);
-  s.response = StudyResponse{};
-  s.response->k = 1.2;
-  s.response->engine_orders = {1, 4};
-  s.response->band = FrequencyBand{0.95, 1.05, 101};
-  s.modes = StudyModes{0.8};
-  s.flutter = StudyFlutter{};
-  s.flutter->range = FlutterRange{0.3, 1.6, 12};
-  s.flutter->options.flutter.mu_tolerance = 1e-13;
-  return s;
-}
-
-bool same_bits(double a, double b) {
-  return std::memcmp(&a, &b, sizeof a) == 0;
-}
-
-void expect_identical(const std::vector<SampleRecord>& a, const std::vector<SampleRecord>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_TRUE(same_bits(a[i].level, b[i].level));
-    EXPECT_EQ(a[i].sample, b[i].sample);
-    EXPECT_EQ(a[i].seed, b[i].seed);
-    EXPECT_EQ(a[i].quantity, b[i].quantity);
-    EXPECT_EQ(a[i].R, b[i].R);
-    EXPECT_TRUE(same_bits(a[i].k, b[i].k)) << i;
-    EXPECT_TRUE(same_bits(a[i].value, b[i].value)) << i;
-    EXPECT_EQ(a[i].blade, b[i].blade);
-    EXPECT_TRUE(same_bits(a[i].omega_ratio, b[i].omega_ratio)) << i;
-    EXPECT_EQ(a[i].status, b[i].status);
-  }
-}
+constexpr int kBlades = kStudyBlades;
 
 class StudyRun : public ::testing::Test {
  protected:

@@ -2,7 +2,6 @@
 #include "bladerow/statistics/study.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -10,13 +9,13 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
-#include <thread>
 
 #include "bladerow/aero/aero_interpolant.hpp"
 #include "bladerow/analysis.hpp"
 #include "bladerow/statistics/counter_random.hpp"
 #include "bladerow/statistics/least_stable_mode.hpp"
 #include "facade/checks.hpp"
+#include "statistics/study_runner.hpp"
 #include "structure/validation.hpp"
 
 namespace bladerow {
@@ -136,7 +135,8 @@ void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<
                       std::size_t first) {
   const StudyResponse& r = *st.spec.response;
   guarded_records(out, first, first + r.engine_orders.size(), [&] {
-    const RowSpectrum sp = row_spectrum(row, st.response_table, r.k, st.spec.backend, true);
+    const RowSpectrum sp =
+        row_spectrum(row, st.response_table, st.response_aero, st.spec.backend, true);
     for (std::size_t i = 0; i < r.engine_orders.size(); ++i) {
       const BandPeak p = band_peak(sp, {r.engine_orders[i], r.wake_amplitude}, r.band, r.peak);
       SampleRecord& rec = out[first + i];
@@ -151,8 +151,7 @@ void response_records(const PreparedStudy& st, const BladeRow& row, std::vector<
 void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<SampleRecord>& out,
                    std::size_t first) {
   guarded_records(out, first, first + 2, [&] {
-    const RowSpectrum sp =
-        row_spectrum(row, st.modes_table, st.spec.modes->k, st.spec.backend, false);
+    const RowSpectrum sp = row_spectrum(row, st.modes_table, st.modes_aero, st.spec.backend, false);
     const LeastStableMode m = least_stable_mode(sp);
     out[first].value = m.frequency.mu_bar;
     out[first + 1].value = m.inverse_ipr;
@@ -212,13 +211,18 @@ PreparedStudy prepare_study(const StudySpec& spec) {
   const double axis = s.tuned.blades.front().a;
   if (s.response) {
     st.response_table = s.aero.table(n, axis, s.response->k);
-    const RowSpectrum sp = row_spectrum(s.tuned, st.response_table, s.response->k, s.backend, true);
+    st.response_aero = physical_aero(s.tuned, st.response_table, s.response->k);
+    const RowSpectrum sp =
+        row_spectrum(s.tuned, st.response_table, st.response_aero, s.backend, true);
     for (const int R : s.response->engine_orders) {
       st.tuned_peaks.push_back(
           band_peak(sp, {R, s.response->wake_amplitude}, s.response->band, s.response->peak));
     }
   }
-  if (s.modes) st.modes_table = s.aero.table(n, axis, s.modes->k);
+  if (s.modes) {
+    st.modes_table = s.aero.table(n, axis, s.modes->k);
+    st.modes_aero = physical_aero(s.tuned, st.modes_table, s.modes->k);
+  }
   if (s.flutter) st.flutter_tables = flutter_source(s);
   return st;
 }
@@ -253,65 +257,35 @@ std::vector<SampleRecord> run_sample(const PreparedStudy& st, double level, int 
 StudyResult run_study(const StudySpec& spec, const StudyOptions& options) {
   StudyResult result;
   std::optional<PreparedStudy> st;
+  const std::size_t total =
+      spec.levels.size() * static_cast<std::size_t>(std::max(spec.samples, 0));
+  int threads = 1;
   detail::guarded(result, [&] {
-    if (options.threads < 0) {
-      throw std::invalid_argument("StudyOptions: threads must be >= 0 (got " +
-                                  std::to_string(options.threads) + ")");
-    }
+    threads = detail::study_threads(options.threads, total);
     st.emplace(prepare_study(spec));
     result.status = Status::Converged;
   });
   if (!st) return result;
   const auto start = std::chrono::steady_clock::now();
-  const std::size_t levels = spec.levels.size();
-  const std::size_t per_level = static_cast<std::size_t>(spec.samples);
-  const std::size_t total = levels * per_level;
-  int threads =
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = static_cast<int>(
-      std::clamp<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), 1, total));
-  std::vector<std::vector<SampleRecord>> slots(total);
-  std::vector<std::vector<SampleBlade>> blade_slots(spec.keep_blades ? total : 0);
-  std::atomic<std::size_t> next{0};
-  std::mutex progress_mutex;
+  std::vector<std::size_t> items(total);
+  for (std::size_t i = 0; i < total; ++i) items[i] = i;
+  std::vector<detail::ItemOutput> outputs;
   std::size_t done = 0;
-  const auto work = [&] {
-    for (std::size_t item = next++; item < total; item = next++) {
-      const int level_index = static_cast<int>(item / per_level);
-      const int sample = static_cast<int>(item % per_level);
-      slots[item] = run_sample(*st, spec.levels[static_cast<std::size_t>(level_index)], sample,
-                               spec.keep_blades ? &blade_slots[item] : nullptr);
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (options.on_sample) {
-        SampleProgress p;
-        p.done = done;
-        p.total = total;
-        p.level_index = level_index;
-        p.sample = sample;
-        p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        options.on_sample(p);
-      }
-    }
+  const auto on_done = [&](std::size_t j) {
+    ++done;
+    if (!options.on_sample) return;
+    SampleProgress p;
+    p.done = done;
+    p.total = total;
+    p.level_index = detail::item_level(spec, items[j]);
+    p.sample = detail::item_sample(spec, items[j]);
+    p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    options.on_sample(p);
   };
-  if (threads == 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (std::thread& t : pool) t.join();
-  }
-  for (auto& s : slots) result.records.insert(result.records.end(), s.begin(), s.end());
-  for (auto& b : blade_slots) result.blades.insert(result.blades.end(), b.begin(), b.end());
-  result.tuned_peaks = st->tuned_peaks;
-  result.threads = threads;
+  detail::guarded(result, [&] { detail::run_items(*st, items, threads, outputs, on_done); });
+  if (!result.IsSolutionUsable()) return result;
+  detail::finish_study(*st, outputs, threads, 1, result);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::size_t failed = 0;
-  for (const SampleRecord& r : result.records)
-    failed += r.status == Status::Converged || r.status == Status::Uncertified ? 0 : 1;
-  result.message = std::to_string(total) + " samples (" + std::to_string(levels) + " levels x " +
-                   std::to_string(per_level) + ") on " + std::to_string(threads) + " threads, " +
-                   std::to_string(failed) + " failed records";
   return result;
 }
 

@@ -46,4 +46,33 @@ struct RowSpectrum {
 RowSpectrum row_spectrum(const BladeRow& row, const AeroTable& table, double k,
                          SpectrumBackend backend, bool vectors);
 
+/// The aerodynamic part of the physical system for one table (one k): A_phys and F_wake of
+/// solvers/physical_system.hpp, which depend on N, the DOF model, the common elastic axis and
+/// the table only, not on the blades' structural properties, and the system's to_waves map
+/// (the inverse DFT). A study builds it once per k (PreparedStudy) instead of once per sample:
+/// ~25 % of a 56-blade response sample, ~40 % of a least-stable one (bench/RESULTS.md).
+struct PhysicalAero {
+  int blades = 0;
+  DofModel dof = DofModel::Coupled;
+  double axis = 0.0;  ///< the common elastic axis it was built for
+  double k = 0.0;
+  Eigen::MatrixXcd A_phys;
+  Eigen::MatrixXcd F_wake;
+  Eigen::MatrixXcd to_waves;
+
+  /// Same N and DOF model, every blade on `axis` (bit-equal).
+  bool fits(const BladeRow& row) const;
+};
+
+/// For rows like `row` (which must have a common elastic axis: std::invalid_argument
+/// otherwise) with `table` at k.
+PhysicalAero physical_aero(const BladeRow& row, const AeroTable& table, double k);
+
+/// row_spectrum(row, table, k, ...) with k = aero.k and the aerodynamic part taken from `aero`
+/// (built from the same table) when it fits the row; the same bits as the call without it
+/// (H = D + G A_phys and wake_rhs = -G F_wake by the same expressions; tested). A row it does
+/// not fit (mistuned elastic axes, another N) is assembled in full.
+RowSpectrum row_spectrum(const BladeRow& row, const AeroTable& table, const PhysicalAero& aero,
+                         SpectrumBackend backend, bool vectors);
+
 }  // namespace bladerow

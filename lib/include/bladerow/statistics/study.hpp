@@ -90,8 +90,12 @@ struct StudyOptions {
 /// row's peaks (the amplification's denominators), the flutter tables' source.
 struct PreparedStudy {
   StudySpec spec;
-  AeroTable response_table;           ///< at response->k
-  AeroTable modes_table;              ///< at modes->k
+  AeroTable response_table;  ///< at response->k
+  AeroTable modes_table;     ///< at modes->k
+  /// The tables' aerodynamic matrices for the tuned row's N, DOF model and axis
+  /// (row_spectrum.hpp): assembled once, used by every sample that fits them.
+  PhysicalAero response_aero;
+  PhysicalAero modes_aero;
   std::vector<BandPeak> tuned_peaks;  ///< one per response->engine_orders entry
   AeroTableFn flutter_tables;         ///< thread-safe k -> table (flutter only)
 };
@@ -100,7 +104,9 @@ struct StudyResult : Summary {
   std::vector<SampleRecord> records;  ///< see the order above
   std::vector<SampleBlade> blades;    ///< keep_blades: level, sample, blade order
   std::vector<BandPeak> tuned_peaks;  ///< the tuned row's peak per engine order
-  int threads = 1;                    ///< threads that ran
+  int threads = 1;                    ///< threads that ran (per rank under MPI)
+  int ranks = 1;                      ///< MPI ranks that ran (run_study_mpi, study_mpi.hpp)
+  bool root = true;  ///< false on the MPI ranks other than 0 (no records there: gathered on 0)
 };
 
 /// Validates the spec and computes the shared part (throws std::invalid_argument naming the
