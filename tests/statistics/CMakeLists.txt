@@ -17,11 +17,13 @@ if(BLADEROW_WITH_MPI)
   # OMPI_ALLOW_RUN_AS_ROOT variables are set; --oversubscribe: 2 ranks even where fewer slots
   # are detected. Under the sanitizers, LeakSanitizer reports OpenMPI's own allocations that
   # live until exit (hwloc, PMIx, the transports): mpi.supp suppresses a leak only when its
-  # allocation stack has a frame in those libraries (bladerow's own allocations stay checked).
+  # allocation stack has a frame in those libraries (bladerow's own allocations stay checked);
+  # fast_unwind_on_malloc=0 because OpenMPI's libraries have no frame pointers (the fast
+  # unwinder stops before reaching them, and the suppressions would not match).
   add_test(NAME statistics_mpi_2ranks
            COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} 2
                    $<TARGET_FILE:test_study_mpi>)
   set_tests_properties(statistics_mpi_2ranks PROPERTIES
     PROCESSORS 2 TIMEOUT 300 LABELS mpi
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mpi.supp")
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mpi.supp:fast_unwind_on_malloc=0")
 endif()

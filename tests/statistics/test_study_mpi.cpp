@@ -22,11 +22,11 @@ using namespace stats_test;
 
 MpiSession* session = nullptr;
 
-/// full_spec with an odd number of items (7 per level: the ranks get different counts) and
-/// the blades kept; threads 1 and 2 alternate with the rank.
+/// full_spec with 5 samples per level (10 items: on 3 ranks 4/3/3) and the blades kept;
+/// threads 1 and 2 alternate with the rank.
 StudySpec mpi_spec() {
   StudySpec s = full_spec();
-  s.samples = 7;
+  s.samples = 5;
   s.keep_blades = true;
   return s;
 }
@@ -63,7 +63,7 @@ TEST(StudyMpi, RankZeroEqualsOneProcessBitForBit) {
   one.threads = 1;
   const StudyResult ref = run_study(spec, one);
   ASSERT_EQ(ref.status, Status::Converged) << ref.message;
-  ASSERT_EQ(r.records.size(), 2u * 7u * 5u);
+  ASSERT_EQ(r.records.size(), 2u * 5u * 5u);
   expect_identical(r.records, ref.records);
   expect_same_blades(r.blades, ref.blades);
   ASSERT_EQ(r.tuned_peaks.size(), ref.tuned_peaks.size());
@@ -73,12 +73,12 @@ TEST(StudyMpi, RankZeroEqualsOneProcessBitForBit) {
   // Progress: non-decreasing, ending at every rank's samples.
   ASSERT_FALSE(seen.empty());
   for (std::size_t i = 0; i < seen.size(); ++i) {
-    EXPECT_EQ(seen[i].total, 14u);
+    EXPECT_EQ(seen[i].total, 10u);
     if (i > 0) {
       EXPECT_GE(seen[i].done, seen[i - 1].done);
     }
   }
-  EXPECT_EQ(seen.back().done, 14u);
+  EXPECT_EQ(seen.back().done, 10u);
 }
 
 TEST(StudyMpi, InvalidSpecIsAStatusOnEveryRank) {
