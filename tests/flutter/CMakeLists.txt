@@ -8,4 +8,5 @@ bladerow_add_test(test_flutter
   test_solvers_agree.cpp
   test_rotor12_flutter.cpp
   test_spectral_model.cpp
-  test_secular_search.cpp)
+  test_secular_search.cpp
+  test_critical_search.cpp)

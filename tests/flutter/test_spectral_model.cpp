@@ -16,6 +16,7 @@
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/mistuning.hpp"
 #include "flutter/spectral_model.hpp"
+#include "flutter_rows.hpp"
 #include "support/rotor12.hpp"
 
 namespace bladerow {
@@ -24,48 +25,9 @@ namespace {
 namespace r12 = test::rotor12;
 using cd = std::complex<double>;
 
-enum class Pattern { Tuned, Alternating, PeriodThree, AlternatingAxis, Random, Rogue };
-
-std::string name_of(Pattern p) {
-  switch (p) {
-    case Pattern::Tuned:
-      return "Tuned";
-    case Pattern::Alternating:
-      return "Alternating";
-    case Pattern::PeriodThree:
-      return "PeriodThree";
-    case Pattern::AlternatingAxis:
-      return "AlternatingAxis";
-    case Pattern::Random:
-      return "Random";
-    case Pattern::Rogue:
-      return "Rogue";
-  }
-  return "?";
-}
-
-/// A Rotor-12 blade row of N blades with the pattern's mistuning of omega_alpha (or of a).
-BladeRow make_row(int n, Pattern pattern, DofModel dof, double zeta) {
-  BladeRow row = make_tuned_row(n, r12::blade(0.0, r12::kOmegaHRatio, zeta), dof);
-  std::vector<double> dev(static_cast<std::size_t>(n), 0.0);
-  switch (pattern) {
-    case Pattern::Tuned:
-      return row;
-    case Pattern::Alternating:
-      return apply_deviations(row, BladeField::OmegaAlpha, alternating_deviations(n, 0.02));
-    case Pattern::PeriodThree:
-      for (int s = 0; s < n; ++s) dev[static_cast<std::size_t>(s)] = 0.01 * (s % 3) - 0.01;
-      return apply_deviations(row, BladeField::OmegaAlpha, dev);
-    case Pattern::AlternatingAxis:
-      for (int s = 0; s < n; ++s) dev[static_cast<std::size_t>(s)] = s % 2 ? 0.05 : -0.05;
-      return apply_deviations(row, BladeField::ElasticAxis, dev, MistuningScale::Absolute);
-    case Pattern::Random:
-      return apply_deviations(row, BladeField::OmegaAlpha, random_normal_deviations(n, 0.01, 11));
-    case Pattern::Rogue:
-      return apply_deviations(row, BladeField::OmegaAlpha, rogue_blade_deviations(n, 1, 0.03));
-  }
-  return row;
-}
+using flutter_test::make_row;
+using flutter_test::name_of;
+using flutter_test::Pattern;
 
 AeroTable table_at(int n, double k) {
   AeroTable t;
@@ -156,9 +118,7 @@ std::vector<SpectrumCase> spectrum_cases() {
   return out;
 }
 
-std::string dof_name(DofModel d) {
-  return d == DofModel::Coupled ? "Coupled" : d == DofModel::TorsionOnly ? "Torsion" : "Bending";
-}
+using flutter_test::dof_name;
 
 INSTANTIATE_TEST_SUITE_P(Rows, BlockSpectrum, ::testing::ValuesIn(spectrum_cases()),
                          [](const ::testing::TestParamInfo<SpectrumCase>& info) {

@@ -132,6 +132,13 @@ class DensePhysicalModel final : public SpectralModel {
     return set;
   }
 
+  std::vector<cd> eigenvalues(int group, double, const AeroTable& table) const override {
+    check_group(group, 1, "dense-physical");
+    const DenseEigenDecomposition eig =
+        dense_eigen(assemble_physical(row_, table).H, EigenvectorSides::None);
+    return std::vector<cd>(eig.values.data(), eig.values.data() + eig.values.size());
+  }
+
   Eigen::MatrixXcd group_matrix(int group, const AeroTable& table) const override {
     check_group(group, 1, "dense-physical");
     return assemble_physical(row_, table).H;

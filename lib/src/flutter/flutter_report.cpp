@@ -30,6 +30,11 @@ std::string cost(const FlutterSummary& s) {
   std::ostringstream os;
   os << std::setprecision(3) << s.branches << " branches, " << s.locus_points << " k-points, "
      << s.eigen_solves << " eigen-solves, " << s.total_seconds << " s";
+  if (s.search == "critical") {
+    os << "; critical search: " << s.value_solves
+       << " eigenvalue-only solves, scan stopped at k = " << s.scan_stop_k
+       << (s.tail_certificate ? " by the tail certificate" : " (end of grid)");
+  }
   return os.str();
 }
 
@@ -40,7 +45,8 @@ std::string FlutterSummary::BriefReport() const {
   const FlutterCrossing* c = critical();
   switch (status) {
     case FlutterStatus::Flutter:
-      os << "Flutter: " << describe(*c) << "; " << crossings.size() << " crossing(s) over "
+      os << "Flutter: " << describe(*c) << "; " << crossings.size()
+         << (search == "critical" ? " refined onset crossing(s) over " : " crossing(s) over ")
          << range(*this);
       break;
     case FlutterStatus::NotConverged:

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "flutter/critical_scan.hpp"
 #include "flutter/crossing_refinement.hpp"
 #include "flutter/tracker.hpp"
 #include "structure/validation.hpp"
@@ -38,6 +39,27 @@ bool FlutterOptions::IsValid(std::string* error) const {
 void FlutterOptions::validate() const {
   std::string error;
   if (!IsValid(&error)) throw std::invalid_argument(error);
+}
+
+std::string ToString(FlutterSearchMode mode) {
+  switch (mode) {
+    case FlutterSearchMode::Automatic:
+      return "automatic";
+    case FlutterSearchMode::AllBranches:
+      return "all-branches";
+    case FlutterSearchMode::Critical:
+      return "critical";
+  }
+  throw std::invalid_argument("ToString(FlutterSearchMode): unknown value");
+}
+
+FlutterSearchMode FlutterSearchModeFromString(const std::string& name) {
+  for (FlutterSearchMode m : {FlutterSearchMode::Automatic, FlutterSearchMode::AllBranches,
+                              FlutterSearchMode::Critical}) {
+    if (ToString(m) == name) return m;
+  }
+  throw std::invalid_argument("FlutterSearchMode: '" + name +
+                              "' is not one of automatic, all-branches, critical");
 }
 
 double FlutterSummary::flutter_speed() const {
@@ -81,6 +103,44 @@ std::vector<PhaseContent> dominant_phases(const Eigenmode& mode, int count) {
   return all;
 }
 
+/// FlutterSearchMode's rule: the critical scan needs one group holding every eigenvalue.
+bool use_critical_scan(const detail::SpectralModel& model, const FlutterOptions& options) {
+  if (model.groups() != 1 || !model.all_branches()) return false;
+  switch (options.search) {
+    case FlutterSearchMode::AllBranches:
+      return false;
+    case FlutterSearchMode::Critical:
+      return true;
+    case FlutterSearchMode::Automatic:
+      return model.path() == "dense-physical" && !options.refine_all && !options.keep_locus;
+  }
+  return false;
+}
+
+/// The fields every search sets the same way.
+void finish(FlutterSummary& summary, const BladeRow& row, const detail::SpectralModel& model,
+            const FlutterOptions& options, AeroCache& aero, const detail::SolveCounters& counters,
+            int aero_evaluations, double aero_seconds,
+            std::chrono::steady_clock::time_point start) {
+  summary.k_min = options.locus.k_min;
+  summary.k_max = options.locus.k_max;
+  summary.blades = row.size();
+  summary.groups = model.groups();
+  summary.eigen_solver = options.locus.eigen.name;
+  summary.path = model.path();
+  summary.all_branches = model.all_branches();
+  summary.uncertified_solves = model.uncertified_solves();
+  summary.certified = summary.all_branches || summary.uncertified_solves == 0;
+  summary.eigen_solves = counters.eigen_solves;
+  summary.value_solves = counters.value_solves;
+  summary.local_solves = counters.local_solves;
+  summary.eigen_seconds = counters.eigen_seconds;
+  summary.aero_evaluations = aero.evaluations() - aero_evaluations;
+  summary.aero_seconds = aero.seconds() - aero_seconds;
+  summary.total_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 }  // namespace
 
 FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterOptions& options) {
@@ -92,6 +152,19 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   detail::SolveCounters counters;
   const std::unique_ptr<detail::SpectralModel> model =
       detail::make_spectral_model(row, options.locus.eigen);
+  if (use_critical_scan(*model, options)) {
+    std::optional<FlutterSummary> scan =
+        detail::critical_scan(row, *model, aero, options, counters);
+    if (scan) {
+      for (FlutterCrossing& c : scan->crossings) {
+        c.dominant_phases = dominant_phases(c.mode, options.dominant_phases);
+      }
+      scan->branches = model->group_size(0);
+      finish(*scan, row, *model, options, aero, counters, aero_evaluations, aero_seconds, start);
+      return *scan;
+    }
+    // A branch unstable at k_max: the all-branch search reports it with every crossing.
+  }
 
   // 1-2. Locus and brackets: a branch whose mu_bar changes class (<= 0 / > 0) over a step.
   std::vector<Bracket> brackets;
@@ -114,15 +187,9 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   RootLocus& locus = trace.locus;
 
   FlutterSummary summary;
-  summary.k_min = options.locus.k_min;
-  summary.k_max = options.locus.k_max;
-  summary.blades = row.size();
   summary.branches = locus.branches;
-  summary.groups = model->groups();
   summary.locus_points = static_cast<int>(locus.k.size());
   summary.ambiguous_steps = locus.ambiguous_steps;
-  summary.eigen_solver = options.locus.eigen.name;
-  summary.path = model->path();
   for (int b = 0; b < locus.branches; ++b) {
     if (locus.points.back()[static_cast<std::size_t>(b)].frequency.mu_bar > 0.0) {
       summary.unstable_at_k_max.push_back(b);
@@ -176,16 +243,7 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
         summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
   }
 
-  summary.all_branches = model->all_branches();
-  summary.uncertified_solves = model->uncertified_solves();
-  summary.certified = summary.all_branches || summary.uncertified_solves == 0;
-  summary.eigen_solves = counters.eigen_solves;
-  summary.local_solves = counters.local_solves;
-  summary.eigen_seconds = counters.eigen_seconds;
-  summary.aero_evaluations = aero.evaluations() - aero_evaluations;
-  summary.aero_seconds = aero.seconds() - aero_seconds;
-  summary.total_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  finish(summary, row, *model, options, aero, counters, aero_evaluations, aero_seconds, start);
   if (options.keep_locus) summary.locus = std::move(locus);
   return summary;
 }

@@ -12,6 +12,7 @@ namespace bladerow::detail {
 struct SolveCounters {
   int eigen_solves = 0;  ///< whole-row solves (every group at one k) and single-group solves
   int local_solves = 0;  ///< single-branch continuations (crossing_refinement.hpp)
+  int value_solves = 0;  ///< eigenvalue-only solves (critical_scan.hpp), also in eigen_solves
   double eigen_seconds = 0.0;
 };
 

@@ -60,6 +60,13 @@ class SpectralModel {
   virtual int group_size(int group) const = 0;
   /// Every mode of `group` (k is recorded, not used: the table is that k's).
   virtual ModeSet solve(int group, double k, const AeroTable& table) const = 0;
+  /// The eigenvalues of `group` alone (the critical scan, critical_scan.hpp), in any order:
+  /// solve()'s gamma unless the back-end has a cheaper eigenvalue-only solve (dense physical:
+  /// zgeev without vectors, ~60 % of a solve with them).
+  virtual std::vector<std::complex<double>> eigenvalues(int group, double k,
+                                                        const AeroTable& table) const {
+    return solve(group, k, table).gamma;
+  }
   /// Every group at once (may share work between groups).
   virtual std::vector<ModeSet> solve_all(double k, const AeroTable& table) const;
   /// True when every solve returns every eigenvalue of the row (false: a least-stable subset).

@@ -34,6 +34,28 @@
 
 namespace bladerow {
 
+/// Which search runs (docs/flutter.md section 3b).
+///  * AllBranches: the method above: the whole root locus, every branch tracked, every bracket
+///    (with refine_all) refined; the reference, and the only mode that returns a locus and the
+///    full crossing table.
+///  * Critical: the critical crossing only. The k grid is scanned from k_max down with
+///    eigenvalue-only solves (no vectors, no branch matching); a step is resolved with the
+///    all-branch machinery (tracked on that step alone, halved where ambiguous, Brent) only when
+///    an eigenvalue's class (mu_bar <= 0 / > 0) may change over it at a speed below the best
+///    crossing found so far (V = nu_bar / k >= nu_bar / k_hi on the step); the scan stops at
+///    the first grid point from which a Gershgorin certificate (flutter/tail_certificate.hpp)
+///    proves that no eigenvalue is real with a speed below the best crossing anywhere down to
+///    k_min. Needs one group holding the whole spectrum (dense-physical, secular, a user
+///    strategy, the E-matrix reference); otherwise, and when a branch is unstable at k_max,
+///    the AllBranches search runs (FlutterSummary::search says which ran).
+///  * Automatic: Critical for the dense-physical path when only the flutter point is asked for
+///    (refine_all false, keep_locus false), AllBranches otherwise.
+enum class FlutterSearchMode { Automatic, AllBranches, Critical };
+
+std::string ToString(FlutterSearchMode mode);
+/// "automatic", "all-branches", "critical"; std::invalid_argument otherwise.
+FlutterSearchMode FlutterSearchModeFromString(const std::string& name);
+
 struct FlutterOptions {
   RootLocusOptions locus;       ///< k range, grid, tracking, eigen-solver
   double mu_tolerance = 1e-10;  ///< |mu_bar| at a refined crossing, > 0
@@ -43,6 +65,7 @@ struct FlutterOptions {
   /// the others are then reported at their linear estimate, converged = false).
   bool refine_all = true;
   bool keep_locus = false;  ///< return the root locus in FlutterSummary::locus
+  FlutterSearchMode search = FlutterSearchMode::Automatic;  ///< which search runs (above)
 
   /// False (and a message naming the field and its range) when a field is out of range.
   bool IsValid(std::string* error) const;
@@ -70,8 +93,16 @@ struct FlutterSummary {
   /// the result holds for the tracked branches only: a branch that crosses mu_bar = 0 outside
   /// the tracked set at an uncertified k would not be seen (and the status says so).
   bool certified = true;
+  /// The search that ran: "all-branches" or "critical" (FlutterSearchMode).
+  std::string search = "all-branches";
+  /// critical: the k where the scan stopped (k_min when it scanned the whole grid), and whether
+  /// it stopped on the tail certificate (true) or at the end of the grid (false).
+  double scan_stop_k = 0.0;
+  bool tail_certificate = false;
+  int certificate_solves = 0;  ///< critical: eigen-solves (with vectors) of the tail certificate
 
-  /// Every crossing found, by flutter speed ascending.
+  /// Every crossing found (critical search: the refined onset crossings only), by flutter speed
+  /// ascending.
   std::vector<FlutterCrossing> crossings;
   /// Index into crossings of the critical (lowest-speed onset) crossing; empty if none.
   std::optional<int> critical_index;
@@ -80,6 +111,8 @@ struct FlutterSummary {
 
   int locus_points = 0;  ///< k values in the traced locus
   int eigen_solves = 0;  ///< full eigen-solves (of the row or of one block): locus + refinement
+  /// Of eigen_solves: the critical search's eigenvalue-only solves (no vectors).
+  int value_solves = 0;
   /// Refinement trial points reached by continuing one branch (inverse iteration with
   /// Rayleigh-quotient shifts on its block, one LU per step) instead of a full eigen-solve.
   int local_solves = 0;

@@ -1,0 +1,157 @@
+// The critical flutter search (FlutterSearchMode::Critical, flutter/critical_scan.hpp: an
+// eigenvalue-only scan from k_max down, steps resolved only where a slower onset is possible,
+// stopped by the Gershgorin tail certificate) against the dense E-matrix search of every branch
+// (the reference, FlutterSearchMode::AllBranches): the same V_F, k_F and nu_F to 1e-8.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/flutter/flutter_search.hpp"
+#include "bladerow/structure/dof_model.hpp"
+#include "flutter/spectral_model.hpp"
+#include "flutter/tail_certificate.hpp"
+#include "flutter_rows.hpp"
+#include "support/rotor12.hpp"
+
+namespace bladerow {
+namespace {
+
+namespace r12 = test::rotor12;
+using flutter_test::dof_name;
+using flutter_test::make_row;
+using flutter_test::name_of;
+using flutter_test::Pattern;
+
+struct CriticalCase {
+  int blades;
+  Pattern pattern;
+  DofModel dof;
+  double zeta;
+  double k_min, k_max;
+  int points;
+};
+
+FlutterOptions options_for(const CriticalCase& c, EigenBackend backend, FlutterSearchMode mode) {
+  FlutterOptions o;
+  o.locus.k_min = c.k_min;
+  o.locus.k_max = c.k_max;
+  o.locus.k_points = c.points;
+  o.mu_tolerance = 1e-13;
+  o.locus.eigen = make_eigen_strategy(backend);
+  o.search = mode;
+  return o;
+}
+
+class CriticalSearch : public ::testing::TestWithParam<CriticalCase> {};
+
+TEST_P(CriticalSearch, EqualsTheDenseEMatrixSearch) {
+  const CriticalCase c = GetParam();
+  const BladeRow row = make_row(c.blades, c.pattern, c.dof, c.zeta);
+  AeroCache aero(interpolated_whitehead_aero(r12::geometry(), c.blades, 0.0, c.k_min, c.k_max));
+  // The reference: the E-matrix search; for N d > 64 (Eigen's solver, full continuity: 8-20 s)
+  // the dense physical all-branch search, equal to it to 1e-8 by test_spectral_model.cpp.
+  const bool large = c.blades * dofs_per_blade(c.dof) > 64;
+  const FlutterSummary dense =
+      find_flutter(row, aero,
+                   options_for(c, large ? EigenBackend::DensePhysical : EigenBackend::DenseEMatrix,
+                               FlutterSearchMode::AllBranches));
+  // Forced on the dense physical path (one group: the scan applies to every row).
+  const FlutterSummary fast = find_flutter(
+      row, aero, options_for(c, EigenBackend::DensePhysical, FlutterSearchMode::Critical));
+  ASSERT_EQ(fast.status, dense.status) << fast.FullReport() << dense.FullReport();
+  EXPECT_EQ(dense.search, "all-branches");
+  if (dense.status != FlutterStatus::UnstableAtKMax) {
+    EXPECT_EQ(fast.search, "critical") << fast.BriefReport();
+    EXPECT_TRUE(fast.certified);
+    EXPECT_GT(fast.value_solves, 0);
+  }
+  ASSERT_EQ(dense.critical() == nullptr, fast.critical() == nullptr) << fast.FullReport();
+  if (!dense.critical()) return;
+  EXPECT_NEAR(fast.critical()->speed / dense.critical()->speed, 1.0, 1e-8) << fast.FullReport();
+  EXPECT_NEAR(fast.critical()->k / dense.critical()->k, 1.0, 1e-8);
+  EXPECT_NEAR(fast.critical()->nu_bar / dense.critical()->nu_bar, 1.0, 1e-8);
+  EXPECT_EQ(fast.critical()->direction, CrossingDirection::Onset);
+  std::printf("[ Critical ] %s\n", fast.BriefReport().c_str());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rows, CriticalSearch,
+    ::testing::Values(CriticalCase{2, Pattern::Alternating, DofModel::Coupled, 0.0, 0.3, 1.6, 10},
+                      CriticalCase{3, Pattern::Random, DofModel::Coupled, 0.002, 0.3, 1.6, 10},
+                      CriticalCase{7, Pattern::Rogue, DofModel::TorsionOnly, 0.0, 0.3, 1.6, 10},
+                      CriticalCase{7, Pattern::Tuned, DofModel::Coupled, 0.002, 0.3, 1.6, 10},
+                      CriticalCase{12, Pattern::Random, DofModel::TorsionOnly, 0.002, 0.3, 1.6, 10},
+                      CriticalCase{12, Pattern::Alternating, DofModel::Coupled, 0.0, 0.3, 1.6, 10},
+                      CriticalCase{12, Pattern::Rogue, DofModel::Coupled, 0.002, 0.1, 3.0, 24},
+                      CriticalCase{56, Pattern::Random, DofModel::Coupled, 0.002, 0.1, 1.6, 20},
+                      CriticalCase{56, Pattern::Random, DofModel::TorsionOnly, 0.0, 0.3, 1.6, 10},
+                      CriticalCase{56, Pattern::Rogue, DofModel::Coupled, 0.0, 0.5, 1.3, 8},
+                      CriticalCase{56, Pattern::Tuned, DofModel::TorsionOnly, 0.002, 0.3, 1.6, 10}),
+    [](const ::testing::TestParamInfo<CriticalCase>& info) {
+      return "N" + std::to_string(info.param.blades) + name_of(info.param.pattern) +
+             dof_name(info.param.dof) + (info.param.zeta > 0.0 ? "Damped" : "Undamped");
+    });
+
+// The constructed row of the least-stable test (test_spectral_model.cpp): the critical branch
+// ranks 34th of 64 at k_max, far from the least stable there. The scan looks at every
+// eigenvalue of every grid point, so it finds it; Automatic takes the scan for it when only the
+// flutter point is asked for (refine_all false).
+TEST(CriticalSearch, FindsACriticalBranchThatIsNotTheLeastStableAtKMax) {
+  const BladeRow row = make_row(32, Pattern::Random, DofModel::Coupled, 0.002);
+  const CriticalCase c{32, Pattern::Random, DofModel::Coupled, 0.002, 0.3, 1.6, 12};
+  AeroCache aero(interpolated_whitehead_aero(r12::geometry(), 32, 0.0, c.k_min, c.k_max));
+  FlutterOptions o = options_for(c, EigenBackend::DenseEMatrix, FlutterSearchMode::AllBranches);
+  o.keep_locus = true;
+  const FlutterSummary dense = find_flutter(row, aero, o);
+  ASSERT_TRUE(dense.critical() && dense.locus);
+  const std::vector<BranchPoint>& start = dense.locus->points.back();
+  const double mu_start =
+      start[static_cast<std::size_t>(dense.critical()->branch)].frequency.mu_bar;
+  int rank = 0;
+  for (const BranchPoint& p : start) rank += p.frequency.mu_bar > mu_start ? 1 : 0;
+  EXPECT_GE(rank, 10);
+
+  FlutterOptions a = options_for(c, EigenBackend::Automatic, FlutterSearchMode::Automatic);
+  a.refine_all = false;
+  const FlutterSummary fast = find_flutter(row, aero, a);
+  EXPECT_EQ(fast.search, "critical");
+  EXPECT_EQ(fast.path, "dense-physical");
+  ASSERT_NE(fast.critical(), nullptr) << fast.FullReport();
+  EXPECT_NEAR(fast.critical()->speed / dense.critical()->speed, 1.0, 1e-8);
+  EXPECT_NEAR(fast.critical()->k / dense.critical()->k, 1.0, 1e-8);
+  // Asking for every crossing (refine_all, the default) keeps the all-branch search.
+  a.refine_all = true;
+  EXPECT_EQ(find_flutter(row, aero, a).search, "all-branches");
+}
+
+// The tail certificate can fail: at a speed far above any crossing the torsion eigenvalues
+// (gamma ~ 1, |Im gamma| ~ 1e-3) are slower than the threshold and their discs reach the real
+// axis at once. At a speed below the bending branches' reach it covers more than one sample.
+TEST(TailCertificate, HoldsOrFailsAsTheEigenvaluesSay) {
+  const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
+  AeroCache aero(interpolated_whitehead_aero(r12::geometry(), 12, 0.0, 0.05, 3.0));
+  const double k_s = 0.25;
+  const auto model =
+      detail::make_spectral_model(row, make_eigen_strategy(EigenBackend::DensePhysical));
+  const detail::ModeSet set = model->solve(0, k_s, aero.table(k_s));
+  EXPECT_EQ(detail::certified_down_to(row, set.gamma, set.vectors, k_s, 0.05, 100.0, aero), k_s);
+  const double speed = 1.2;  // below it the bending branches (nu ~ 0.36) are faster at k < 0.3
+  const double reach =
+      detail::certified_down_to(row, set.gamma, set.vectors, k_s, 0.05, speed, aero);
+  EXPECT_LT(reach, k_s / 1.04);
+  // The search's use of it: the N = 56 random coupled row of CriticalSearch stops on it.
+}
+
+TEST(CriticalSearch, ModeNamesRoundTrip) {
+  for (FlutterSearchMode m : {FlutterSearchMode::Automatic, FlutterSearchMode::AllBranches,
+                              FlutterSearchMode::Critical}) {
+    EXPECT_EQ(FlutterSearchModeFromString(ToString(m)), m);
+  }
+  EXPECT_THROW(FlutterSearchModeFromString("fast"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace bladerow
