@@ -8,13 +8,20 @@
 // BM_*Sample: one sample (run_sample) on this thread, per backend (0 lapack, 1 eigen).
 // BM_*Study: run_study of 24 samples on `threads` threads (0 lapack, 1 eigen); the counters are
 // the wall time per sample and its extrapolation to 10^4 samples.
-//   build-stats/bench/bench_statistics --benchmark_counters_tabular=true
+// BM_*StudyMpi: run_study_mpi (statistics/study_mpi.hpp) of `samples` samples, one thread per
+// rank; run it once alone and once under mpirun for the rank scaling (rank 0 prints):
+//   build/bench/bench_statistics --benchmark_filter=Mpi --benchmark_counters_tabular=true
+//   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2
+//     build/bench/bench_statistics --benchmark_filter=Mpi --benchmark_counters_tabular=true
+//   build/bench/bench_statistics --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "bladerow/bladerow.hpp"
 #include "bladerow/statistics/study.hpp"
+#include "bladerow/statistics/study_mpi.hpp"
 #include "support/rotor12.hpp"
 
 namespace {
@@ -23,6 +30,7 @@ using namespace bladerow;
 
 constexpr int kBlades = 56;
 constexpr int kStudySamples = 24;
+const MpiSession* mpi_session = nullptr;  // main()'s
 
 StudySpec rotor12_spec(SpectrumBackend backend, bool response) {
   StudySpec s;
@@ -90,16 +98,58 @@ void BM_LeastStableStudy(benchmark::State& state) {
   study_bench(state, false);
 }
 
+/// Every rank runs the same fixed iterations (the calls are collective); rank 0's counters:
+/// wall and CPU time per sample of this process (the other ranks' CPU is not included).
+void mpi_study_bench(benchmark::State& state, bool response) {
+  StudySpec spec = rotor12_spec(backend_of(state), response);
+  spec.samples = static_cast<int>(state.range(1));
+  StudyOptions o;
+  o.threads = 1;
+  double seconds = 0.0;
+  for (auto _ : state) {
+    const StudyResult r = run_study_mpi(*mpi_session, spec, o);
+    if (r.status != Status::Converged) state.SkipWithError(r.message.c_str());
+    seconds += r.seconds;
+  }
+  const double per_sample = seconds / static_cast<double>(state.iterations()) / spec.samples;
+  state.counters["per_sample_ms"] = 1e3 * per_sample;
+  state.counters["1e4_samples_s"] = 1e4 * per_sample;
+  state.SetLabel(ToString(backend_of(state)) + ", " + std::to_string(mpi_session->size()) +
+                 " ranks x 1 thread");
+}
+
+void BM_ResponseStudyMpi(benchmark::State& state) {
+  mpi_study_bench(state, true);
+}
+void BM_LeastStableStudyMpi(benchmark::State& state) {
+  mpi_study_bench(state, false);
+}
+
 }  // namespace
 
 BENCHMARK(BM_ResponseSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeastStableSample)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-// (backend, threads): lapack on 1 and 2 threads, eigen on 2; two iterations of wall time.
+// (backend, threads): lapack and eigen on 1 and 2 threads; two iterations of wall time.
 static void study_runs(benchmark::internal::Benchmark* b) {
-  b->Args({0, 1})->Args({0, 2})->Args({1, 2});
+  b->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2});
   b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 }
 BENCHMARK(BM_ResponseStudy)->Apply(study_runs);
 BENCHMARK(BM_LeastStableStudy)->Apply(study_runs);
+// (backend, samples): fixed iterations (every rank must make the same calls).
+static void mpi_runs(benchmark::internal::Benchmark* b) {
+  b->Args({0, 400})->Args({1, 400});
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+}
+BENCHMARK(BM_ResponseStudyMpi)->Apply(mpi_runs);
+BENCHMARK(BM_LeastStableStudyMpi)->Apply(mpi_runs);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  const MpiSession mpi(&argc, &argv);
+  mpi_session = &mpi;
+  if (!mpi.is_root() && std::freopen("/dev/null", "w", stdout) == nullptr) return 1;
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
