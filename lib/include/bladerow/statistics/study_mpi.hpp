@@ -64,8 +64,9 @@ class MpiSession {
 };
 
 /// The study over the session's ranks (see the top of this file); collective: every rank must
-/// call it with the same spec and the same options.threads. On one rank (or without MPI) it
-/// is run_study(spec, options) with ranks = 1. Does not throw (statuses as run_study's).
+/// call it, with the same spec (options.threads may differ; on_sample is used on rank 0 only).
+/// Only the session's thread may call it (MPI_THREAD_FUNNELED). On one rank (or without MPI)
+/// it is run_study(spec, options) with ranks = 1. Does not throw (statuses as run_study's).
 StudyResult run_study_mpi(const MpiSession& session, const StudySpec& spec,
                           const StudyOptions& options = {});
 
