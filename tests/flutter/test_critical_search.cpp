@@ -97,8 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
 
 // The constructed row of the least-stable test (test_spectral_model.cpp): the critical branch
 // ranks 34th of 64 at k_max, far from the least stable there. The scan looks at every
-// eigenvalue of every grid point, so it finds it; Automatic takes the scan for it when only the
-// flutter point is asked for (refine_all false).
+// eigenvalue of every grid point, so it finds it.
 TEST(CriticalSearch, FindsACriticalBranchThatIsNotTheLeastStableAtKMax) {
   const BladeRow row = make_row(32, Pattern::Random, DofModel::Coupled, 0.002);
   const CriticalCase c{32, Pattern::Random, DofModel::Coupled, 0.002, 0.3, 1.6, 12};
@@ -114,7 +113,7 @@ TEST(CriticalSearch, FindsACriticalBranchThatIsNotTheLeastStableAtKMax) {
   for (const BranchPoint& p : start) rank += p.frequency.mu_bar > mu_start ? 1 : 0;
   EXPECT_GE(rank, 10);
 
-  FlutterOptions a = options_for(c, EigenBackend::Automatic, FlutterSearchMode::Automatic);
+  FlutterOptions a = options_for(c, EigenBackend::Automatic, FlutterSearchMode::Critical);
   a.refine_all = false;
   const FlutterSummary fast = find_flutter(row, aero, a);
   EXPECT_EQ(fast.search, "critical");
@@ -122,8 +121,8 @@ TEST(CriticalSearch, FindsACriticalBranchThatIsNotTheLeastStableAtKMax) {
   ASSERT_NE(fast.critical(), nullptr) << fast.FullReport();
   EXPECT_NEAR(fast.critical()->speed / dense.critical()->speed, 1.0, 1e-8);
   EXPECT_NEAR(fast.critical()->k / dense.critical()->k, 1.0, 1e-8);
-  // Asking for every crossing (refine_all, the default) keeps the all-branch search.
-  a.refine_all = true;
+  // The default (Automatic) keeps the all-branch search and its crossing table.
+  a.search = FlutterSearchMode::Automatic;
   EXPECT_EQ(find_flutter(row, aero, a).search, "all-branches");
 }
 

@@ -112,7 +112,7 @@ bool use_critical_scan(const detail::SpectralModel& model, const FlutterOptions&
     case FlutterSearchMode::Critical:
       return true;
     case FlutterSearchMode::Automatic:
-      return model.path() == "dense-physical" && !options.refine_all && !options.keep_locus;
+      return false;  // flutter_search.hpp: callers of refine_all = false read the estimates
   }
   return false;
 }

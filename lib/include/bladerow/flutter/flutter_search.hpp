@@ -48,8 +48,9 @@ namespace bladerow {
 ///    k_min. Needs one group holding the whole spectrum (dense-physical, secular, a user
 ///    strategy, the E-matrix reference); otherwise, and when a branch is unstable at k_max,
 ///    the AllBranches search runs (FlutterSummary::search says which ran).
-///  * Automatic: Critical for the dense-physical path when only the flutter point is asked for
-///    (refine_all false, keep_locus false), AllBranches otherwise.
+///  * Automatic: AllBranches. (refine_all = false still returns every crossing, the others at
+///    their linear estimates, which the app's flutter.csv reports; a caller that needs the
+///    flutter point only, e.g. the statistics study, asks for Critical.)
 enum class FlutterSearchMode { Automatic, AllBranches, Critical };
 
 std::string ToString(FlutterSearchMode mode);
