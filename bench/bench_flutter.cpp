@@ -135,6 +135,44 @@ BENCHMARK(BM_FlutterSearchAlternating)
     ->Args({1024, 1})
     ->Apply(once_in_seconds);
 
+// Issue 11's case: N = 56, random sigma = 0.005 on omega_alpha (seed 7), coupled, k in
+// [0.05, 3] (60 points), dense physical path, tables from a fresh interpolant per search.
+// range(0): zeta (0: undamped, 1: zeta = 0.002); range(1): the search — 0 all branches with every
+// crossing refined (the default search), 1 all branches with the critical crossing only
+// (refine_all = false), 2 FlutterSearchMode::Critical (eigenvalue-only scan + tail
+// certificate, docs/flutter.md 3b). Compare CPU times within one run.
+void BM_FlutterSearchCritical(benchmark::State& state) {
+  const double zeta = state.range(0) == 0 ? 0.0 : 0.002;
+  const BladeRow row =
+      apply_deviations(r12::row(DofModel::Coupled, 0.0, r12::kOmegaHRatio, zeta),
+                       BladeField::OmegaAlpha, random_normal_deviations(r12::kBlades, 0.005, 7));
+  FlutterOptions o = search_options(EigenBackend::Automatic, state.range(1) == 0);
+  o.search = state.range(1) == 2 ? FlutterSearchMode::Critical : FlutterSearchMode::AllBranches;
+  FlutterSummary s;
+  for (auto _ : state) {
+    s = find_flutter(row, r12::geometry(), o);
+    benchmark::DoNotOptimize(s.crossings.data());
+  }
+  state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
+  state.counters["k_F"] = s.critical() ? s.critical()->k : NAN;
+  state.counters["eigen_solves"] = s.eigen_solves;
+  state.counters["value_solves"] = s.value_solves;
+  state.counters["cert_solves"] = s.certificate_solves;
+  state.counters["local_solves"] = s.local_solves;
+  state.counters["eigen_s"] = s.eigen_seconds;
+  state.SetLabel(ToString(s.status) + " " + s.path + " " + s.search +
+                 (s.certified ? " certified" : " uncertified"));
+}
+BENCHMARK(BM_FlutterSearchCritical)
+    ->ArgNames({"damped", "search"})
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Apply(once_in_seconds);
+
 // A randomly mistuned large row (sigma = 0.005 on omega_alpha, seed 7, coupled): no period, N d
 // above 512, so Automatic takes the least-stable subset path (10 least stable modes per k by
 // shift-invert Arnoldi); only the onset crossings near the lowest speed refined. Label: the
