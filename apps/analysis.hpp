@@ -3,6 +3,7 @@
 // its case table is read, how it runs, what it writes and how much work it is. Each analysis
 // is one file analysis_<name>.cpp defining one Analysis; analysis_registry.cpp lists them.
 // Adding an analysis is a new file, one line in the registry and its field in RunSpec.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,14 @@ namespace bladerow::cli {
 class Reader;
 struct Scope;
 
+/// What `bladerow run`'s command line adds for the analyses (the [statistics] study's).
+struct RunOptions {
+  int threads = 0;              ///< --threads N of a study; 0: statistics.threads
+  bool resume = false;          ///< --resume: continue the study from its checkpoint
+  std::string checkpoint;       ///< the study's checkpoint file (analysis_statistics_checkpoint)
+  std::uint64_t case_hash = 0;  ///< what the checkpoint must belong to
+};
+
 /// What an analysis runs on: one run of the case, its row, the shared engine (aerodynamic
 /// tables, eigen-solves) and the result directory.
 struct AnalysisContext {
@@ -25,6 +34,7 @@ struct AnalysisContext {
   FlutterEngine& engine;
   const std::string& dir;
   Progress& progress;
+  const RunOptions& options;
 };
 
 struct Analysis {

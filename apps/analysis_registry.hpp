@@ -6,7 +6,8 @@
 
 namespace bladerow::cli {
 
-/// [modes], [rootlocus], [flutter], [sweep], [response].
+/// [modes], [rootlocus], [flutter], [sweep], [response], [statistics] (last: its reader sees the
+/// quantities' tables).
 const std::vector<const Analysis*>& analyses();
 
 // Each defined in its own file, analysis_<name>.cpp.
@@ -15,5 +16,6 @@ const Analysis& rootlocus_analysis();
 const Analysis& flutter_analysis();
 const Analysis& sweep_analysis();
 const Analysis& response_analysis();
+const Analysis& statistics_analysis();
 
 }  // namespace bladerow::cli

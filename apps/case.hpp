@@ -18,6 +18,7 @@
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/dof_model.hpp"
 #include "bladerow/structure/mistuning.hpp"
+#include "statistics_schema.hpp"
 
 namespace bladerow::cli {
 
@@ -133,6 +134,9 @@ struct RunSpec {
   std::optional<FlutterAnalysis> flutter;
   std::optional<ResponseAnalysis> response;
   std::optional<SweepAnalysis> sweep;
+  /// [statistics]: a Monte Carlo study; [response], [modes], [flutter] are its per-sample
+  /// quantities (statistics_schema.hpp) and do not run on their own.
+  std::optional<StatisticsAnalysis> statistics;
 };
 
 struct Case {

@@ -161,6 +161,7 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
       const Analysis& a = *all[i];
       const Analysis& b = *all[j];
       if (!a.present(run) || !b.present(run) || a.tables.front() != b.tables.front()) continue;
+  if (run.statistics) check_statistics_case(r, root, run, ok);
       r.error(root.find(b.key), root.field(b.key),
               "[" + std::string(a.key) + "] and [" + b.key + "] both write " + a.tables.front() +
                   ": use one per case (or per variant)");
@@ -250,7 +251,9 @@ void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
               "'tuned' needs a tuned row, but the mistuning makes the blades differ");
     }
     const Scope solver = r.child(root, "solver");
-    for (const PathProblem& p : check_paths(run, row)) {
+    // A study's paths are its own (statistics_schema.cpp checks their memory).
+    for (const PathProblem& p :
+         run.statistics ? std::vector<PathProblem>{} : check_paths(run, row)) {
       const Found at = p.key == "solver.method" ? solver.find("method") : root.find(p.key);
       r.error(at ? at : root.find("row"), root.field(p.key), p.what);
     }
@@ -266,15 +269,15 @@ void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
 
 const std::vector<std::string>& root_keys() {
   static const std::vector<std::string> keys = {
-      "title", "description", "row",     "blade",    "mistuning", "aero",    "solver",
-      "modes", "rootlocus",   "flutter", "response", "sweep",     "variants"};
+      "title", "description", "row",     "blade",    "mistuning", "aero",       "solver",
+      "modes", "rootlocus",   "flutter", "response", "sweep",     "statistics", "variants"};
   return keys;
 }
 
 const std::vector<std::string>& variant_keys() {
-  static const std::vector<std::string> keys = {"name",      "label",   "row",      "blade",
-                                                "mistuning", "aero",    "solver",   "modes",
-                                                "rootlocus", "flutter", "response", "sweep"};
+  static const std::vector<std::string> keys = {
+      "name",  "label",     "row",     "blade",    "mistuning", "aero",      "solver",
+      "modes", "rootlocus", "flutter", "response", "sweep",     "statistics"};
   return keys;
 }
 
@@ -327,3 +330,4 @@ RunSpec read_run(Reader& r, const Scope& root, bool& ok) {
 }
 
 }  // namespace bladerow::cli
+  if (root.find("statistics")) run.statistics.emplace();  // [mistuning]'s seed rule

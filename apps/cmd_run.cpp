@@ -32,6 +32,7 @@
 #include <iostream>
 #include <system_error>
 
+#include "analysis_statistics_checkpoint.hpp"
 #include "args.hpp"
 #include "bladerow/version.hpp"
 #include "case_reader.hpp"
@@ -48,7 +49,8 @@ namespace {
 namespace fs = std::filesystem;
 
 PositionalArgs make_parser() {
-  PositionalArgs p("bladerow run", "bladerow run CASE.toml [-o DIR] [--force] [--quiet]",
+  PositionalArgs p("bladerow run",
+                   "bladerow run CASE.toml [-o DIR] [--force] [--quiet] [--resume] [--threads N]",
                    "Runs every analysis of a case file (docs/app.md) and writes CSV tables and\n"
                    "results.json (units, the case, library version, solvers used) into DIR\n"
                    "(default: the case file's name with .out instead of .toml, next to it).\n"
@@ -57,6 +59,8 @@ PositionalArgs make_parser() {
   p.option("--output", "-o", "DIR", "result directory (must not exist, unless --force)")
       .flag("--force", "-f", "replace DIR if it exists")
       .flag("--quiet", "-q", "no progress on stderr")
+      .flag("--resume", "", "[statistics]: continue an interrupted study from its checkpoint")
+      .option("--threads", "", "N", "[statistics]: threads of the study (default: the case's)")
       .positionals(1, {"CASE.toml"});
   return p;
 }
@@ -203,7 +207,7 @@ fs::path writable_base(const fs::path& target) {
 // Every run of the case into tmp (a variant's run into its sub-folder) and results.json;
 // returns the seconds since t0 that results.json records.
 double write_results(const std::vector<std::string>& args, const std::string& case_path,
-                     const Case& c, const std::string& tmp, bool quiet,
+                     const Case& c, const std::string& tmp, bool quiet, const RunOptions& options,
                      std::chrono::steady_clock::time_point t0) {
   Progress progress(quiet, estimate_units(c));
   JsonWriter j;
@@ -230,7 +234,7 @@ double write_results(const std::vector<std::string>& args, const std::string& ca
   for (const RunSpec& run : c.runs) {
     const std::string dir = run.name.empty() ? tmp : tmp + "/" + run.name;
     if (!run.name.empty()) fs::create_directory(dir);
-    run_one(c, run, dir, progress, j);
+    run_one(c, run, dir, progress, j, options);
   }
   j.end_array();
   const double seconds =
@@ -292,6 +296,47 @@ void move_into_place(const std::string& tmp, const fs::path& target, const fs::p
   if (!old.empty()) remove_quietly(old);
 }
 
+// The [statistics] options: --threads, --resume and the study's checkpoint (a case without a
+// study takes neither). A checkpoint left by an interrupted run is never overwritten: without
+// --resume, or of another case, the run is refused (exit 2) and the file kept.
+RunOptions study_options(const PositionalArgs& p, const Case& c, const fs::path& base,
+                         const fs::path& target, bool quiet) {
+  RunOptions o;
+  bool study = false;
+  for (const RunSpec& run : c.runs) study |= run.statistics.has_value();
+  if (!study) {
+    for (const char* flag : {"--resume", "--threads"})
+      if (p.has(flag))
+        throw UsageError(std::string("bladerow run: ") + flag +
+                         " applies to a [statistics] case only");
+    return o;
+  }
+  if (p.has("--threads")) {
+    const std::string& v = p.value("--threads");
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || n < 1 || n > 256)
+      throw UsageError("bladerow run: invalid value '" + v + "' for --threads: need 1 .. 256");
+    o.threads = static_cast<int>(n);
+  }
+  o.resume = p.has("--resume");
+  o.case_hash = case_hash(c);
+  o.checkpoint = checkpoint_path(base.string(), target.string());
+  const CheckpointState state = checkpoint_state(o.checkpoint, o.case_hash);
+  if (state == CheckpointState::OtherCase)
+    throw UsageError("bladerow run: " + o.checkpoint +
+                     " is the checkpoint of another case (or seed, or bladerow version): not "
+                     "used, not replaced (delete it to start over)");
+  if (state == CheckpointState::SameCase && !o.resume)
+    throw UsageError("bladerow run: " + o.checkpoint +
+                     " holds the finished samples of an interrupted run of this case: continue "
+                     "with --resume (or delete it to start over)");
+  if (state == CheckpointState::Absent && o.resume && !quiet)
+    std::cerr << "bladerow run: --resume: no checkpoint " << o.checkpoint
+              << "; starting from the first sample\n";
+  return o;
+}
+
 }  // namespace
 
 int run_run(const std::vector<std::string>& args, std::ostream& out) {
@@ -313,6 +358,7 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
                      " already exists (use --force to replace it, or -o another directory)");
   if (exists) check_replaceable(target, c);
   const fs::path base = writable_base(target);
+  const RunOptions options = study_options(p, c, base, target, p.has("--quiet"));
 
   install_interrupt_handlers();
   const std::string tmp = make_temp_dir(base, target);
@@ -325,12 +371,13 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    const double seconds = write_results(args, case_path, c, tmp, p.has("--quiet"), t0);
+    const double seconds = write_results(args, case_path, c, tmp, p.has("--quiet"), options, t0);
 
     // Into place: the missing parents now, the old result aside, the new one in (never over
     // something that appeared meanwhile), the old one removed.
     create_missing_parents(target, created);
     move_into_place(tmp, target, base, exists);
+    if (!options.checkpoint.empty()) remove_quietly(options.checkpoint);  // the study is complete
 
     out << "bladerow run: " << case_path << " -> " << target.string() << " (" << c.runs.size()
         << (c.runs.size() == 1 ? " run, " : " runs, ");
@@ -340,7 +387,13 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   } catch (const Interrupted&) {
     remove_quietly(tmp);
     remove_created();
-    std::cerr << "\nbladerow run: interrupted; nothing written\n";
+    std::error_code e;
+    if (!options.checkpoint.empty() && fs::exists(options.checkpoint, e))
+      std::cerr << "\nbladerow run: interrupted; no result written; the finished samples are kept "
+                   "in "
+                << options.checkpoint << " (continue with --resume)\n";
+    else
+      std::cerr << "\nbladerow run: interrupted; nothing written\n";
     return 130;
   } catch (const fs::filesystem_error& e) {
     remove_quietly(tmp);

@@ -35,6 +35,9 @@ int run_validate(const std::vector<std::string>& args, std::ostream& out) {
     if (run.sweep)
       out << " sweep(" << ToString(run.sweep->parameter) << ", " << run.sweep->values.size()
           << " values)";
+    if (run.statistics)
+      out << " statistics(" << run.statistics->samples << " samples x "
+          << run.statistics->levels.size() << " levels; the others per sample)";
     out << "\n";
   }
   return kExitOk;

@@ -64,7 +64,12 @@ void read_generated(Reader& r, const Scope& s, const RunSpec& run, Mistuning& m,
   } else {
     ok = false;
   }
-  if (random) {
+  if (random && run.statistics) {  // a study seeds its samples by statistics.seed
+    if (const Found f = s.find("seed")) {
+      r.error(f, s.field("seed"), "does not apply in a [statistics] study (statistics.seed does)");
+      ok = false;
+    }
+  } else if (random) {
     if (const auto v = r.integer(s, "seed", true, 0, std::numeric_limits<long long>::max()))
       m.spec.seed = static_cast<std::uint64_t>(*v);
     else

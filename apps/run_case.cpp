@@ -64,7 +64,7 @@ void write_row_json(JsonWriter& j, const RunSpec& run, const BladeRow& row) {
       } else {
         j.value("property", ToString(m.spec.field)).value("scale", ToString(m.spec.scale));
         j.value("level", m.spec.level);
-        if (m.spec.kind == MistuningKind::RandomNormal)
+        if (m.spec.kind == MistuningKind::RandomNormal && !run.statistics)
           j.value("seed", static_cast<long>(m.spec.seed))
               .value("generator",
                      "splitmix64-seeded xoshiro256** + Box-Muller (structure/random_normal.hpp)");
@@ -109,15 +109,20 @@ double estimate_units(const Case& c) {
   double units = 0.0;
   for (const RunSpec& run : c.runs)
     for (const Analysis* a : analyses())
-      if (a->present(run)) units += a->units(run);
+      if (runs_in(*a, run)) units += a->units(run);
   return units;
 }
 
+bool runs_in(const Analysis& a, const RunSpec& run) {
+  return a.present(run) && (!run.statistics || std::string(a.key) == "statistics");
+}
+
 void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress& progress,
-             JsonWriter& j) {
+             JsonWriter& j, const RunOptions& options) {
   (void)c;
   const auto t0 = Clock::now();
-  const BladeRow row = build_row(run);
+  // A study's blades.csv is its tuned row (the samples are in sample_blades.csv).
+  const BladeRow row = run.statistics ? build_tuned_row(run) : build_row(run);
   FlutterEngine engine(run.geometry, run.blades, run.blade.a, run.aero, run.solver);
   write_blades(dir, row);
 
@@ -127,10 +132,10 @@ void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress
       .value("dir", run.name.empty() ? "." : run.name);
   write_row_json(j, run, row);
   j.begin_object("analyses");
-  const AnalysisContext ctx{run, row, engine, dir, progress};
+  const AnalysisContext ctx{run, row, engine, dir, progress, options};
   std::vector<std::pair<const char*, std::string>> paths;
   for (const Analysis* a : analyses()) {
-    if (!a->present(run)) continue;
+    if (!runs_in(*a, run)) continue;
     std::string path = a->run(ctx, j);
     if (a->solver_key != nullptr) paths.emplace_back(a->solver_key, std::move(path));
   }

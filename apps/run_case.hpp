@@ -12,6 +12,7 @@
 //   response_peaks.csv  R,row,dof,omega_ratio,blade,amplitude
 #include <string>
 
+#include "analysis.hpp"
 #include "case.hpp"
 #include "json_writer.hpp"
 #include "progress.hpp"
@@ -24,7 +25,11 @@ double estimate_units(const Case& c);
 /// Runs `run` writing its tables into `dir` (which exists) and its summary into `json` (an
 /// object is opened and closed). Throws what the library throws, or Interrupted.
 void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress& progress,
-             JsonWriter& json);
+             JsonWriter& json, const RunOptions& options = {});
+
+/// Whether `a` runs in `run`: present, and not a quantity of the run's [statistics] study
+/// (then only the study runs).
+bool runs_in(const Analysis& a, const RunSpec& run);
 
 /// The "tables" object of results.json: for each table, its columns with their meaning/unit.
 void describe_tables(JsonWriter& json);

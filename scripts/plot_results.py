@@ -17,6 +17,8 @@ tables are there:
   PREFIX_response_RR.png      response per blade against omega/omega0 in engine order R,
                               relative to the tuned peak, with the tuned curve
   PREFIX_blades.png           the mistuned blade properties, when the blades differ
+  PREFIX_statistics_*.png     a [statistics] study: amplification vs sigma, histograms and
+                              empirical CDFs, probability of flutter (plot_statistics.py)
 Default FIGDIR: DIR/figures; default PREFIX: DIR's name without ".out" (several DIRs: each
 gets its own name as prefix, all figures go to FIGDIR).
 
@@ -373,6 +375,14 @@ def plot_blades(result_dir, results, out, prefix):
     save(fig, os.path.join(out, "%s_blades.png" % prefix))
 
 
+def plot_statistics(result_dir, results, out, prefix):
+    import plot_statistics as ps  # next to this script (installed beside it)
+    for run, d, label in run_dirs(result_dir, results):
+        if os.path.exists(os.path.join(d, "samples.csv")):
+            name = prefix if run["dir"] == "." else "%s_%s" % (prefix, run["dir"])
+            ps.plot_study(np, plt, COLORS, read_rows, save, d, run, title_of(results), out, name)
+
+
 def load_results(d):
     path = os.path.join(d, "results.json")
     if not os.path.isfile(path):
@@ -390,7 +400,8 @@ def load_results(d):
 
 NUMERIC_TABLES = ("eigenvalues.csv", "mode_shapes.csv", "mode_ibpa.csv", "response.csv",
                   "response_tuned.csv", "blades.csv")
-TEXT_TABLES = ("flutter.csv", "response_peaks.csv", "flutter_crossings.csv")
+TEXT_TABLES = ("flutter.csv", "response_peaks.csv", "flutter_crossings.csv", "samples.csv",
+               "statistics.csv")
 
 
 def check_tables(d, results):
@@ -413,7 +424,8 @@ def check_tables(d, results):
 
 def plot_dir(d, results, out, prefix):
     os.makedirs(out, exist_ok=True)
-    for plot in (plot_eigenvalues, plot_mode_shapes, plot_flutter, plot_response, plot_blades):
+    for plot in (plot_eigenvalues, plot_mode_shapes, plot_flutter, plot_response, plot_blades,
+                 plot_statistics):
         try:
             plot(d, results, out, prefix)
         except (KeyError, IndexError, TypeError) as e:

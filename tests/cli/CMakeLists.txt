@@ -37,3 +37,9 @@ bladerow_cli_test(test_cli_fast SOURCE_DIR)
 # Hardening (issue 13): output safety of run, UTF-8 JSON, stdout write errors, aero's domain,
 # damaged input to plot (each input: exit status, one stderr line, nothing written).
 bladerow_cli_test(test_cli_harden)
+
+# [statistics] (issue 14): samples.csv against the library's run_sample and the tool's own
+# single-row analyses, sigma = 0, validate == run on bad [statistics] values; --resume of an
+# interrupted study equals an uninterrupted run (a few seconds).
+bladerow_cli_test(test_cli_statistics)
+bladerow_cli_test(test_cli_statistics_resume)
