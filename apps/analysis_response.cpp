@@ -8,6 +8,7 @@
 #include "analysis_registry.hpp"
 #include "bladerow/fast/tuned_symbol.hpp"
 #include "bladerow/solvers/wake_excitation.hpp"
+#include "bladerow/structure/admissible_structure.hpp"
 #include "case_schema.hpp"
 #include "response_grid.hpp"
 #include "response_solver.hpp"
@@ -52,11 +53,16 @@ void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
   else
     ok = false;
   read_engine_orders(r, s, run, a, ok);
-  if (const auto v = r.real(s, "omega_min", true, rule::positive, "must be > 0"))
+  // The library's domain (structure/admissible_structure.hpp).
+  const auto forcing = [](double v) { return check_forcing_frequency_domain(v).ok; };
+  const std::string forcing_rule =
+      "must be in [" + message_number(StructureDomain::forcing_ratio_min) + ", " +
+      message_number(StructureDomain::forcing_ratio_max) + "] (omega/omega0)";
+  if (const auto v = r.real(s, "omega_min", true, forcing, forcing_rule))
     a.omega_min = *v;
   else
     ok = false;
-  if (const auto v = r.real(s, "omega_max", true, rule::positive, "must be > 0"))
+  if (const auto v = r.real(s, "omega_max", true, forcing, forcing_rule))
     a.omega_max = *v;
   else
     ok = false;
@@ -77,7 +83,10 @@ void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
   else if (s.find("refine"))
     ok = false;
   if (s.find("wake_amplitude")) {
-    if (const auto v = r.real(s, "wake_amplitude", false, rule::positive, "must be > 0"))
+    if (const auto v = r.real(
+            s, "wake_amplitude", false, [](double v) { return check_wake_amplitude_domain(v).ok; },
+            "must be in [" + message_number(StructureDomain::wake_amplitude_min) + ", " +
+                message_number(StructureDomain::wake_amplitude_max) + "]"))
       a.wake_amplitude = *v;
     else
       ok = false;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "case_schema.hpp"
+#include "input_file.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -33,14 +34,19 @@ bool valid_name(const std::string& name) {
 /// The file's text without a UTF-8 byte-order mark (as some editors write it; it is not part
 /// of the TOML and is not recorded in results.json), or a CaseError.
 std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw CaseError({path + ": is a directory, not a case file"});
+  // A pipe (/dev/stdin) is read; a directory, or anything longer than the limit (a huge file,
+  // /dev/zero) is refused.
+  const std::string problem = input_file_problem(path, "a case file", kMaxCaseFileBytes, true);
+  if (!problem.empty() && problem.rfind("cannot", 0) != 0) throw CaseError({path + ": " + problem});
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CaseError({path + ": cannot read the case file"});
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
+  std::string s;
+  char chunk[65536];
+  while (s.size() <= kMaxCaseFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    s.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (s.size() > kMaxCaseFileBytes)
+    throw CaseError({path + ": is longer than the " + std::to_string(kMaxCaseFileBytes >> 20) +
+                     " MiB a case file may have"});
   if (s.rfind(kUtf8Bom, 0) == 0) s.erase(0, sizeof(kUtf8Bom) - 1);
   return s;
 }

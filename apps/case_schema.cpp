@@ -9,6 +9,7 @@
 #include "analysis_registry.hpp"
 #include "blade_csv.hpp"
 #include "bladerow/aero/admissible_domain.hpp"
+#include "bladerow/structure/admissible_structure.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -49,10 +50,16 @@ void read_row(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   else
     ok = false;
   if (s.find("omega0")) {
-    if (const auto v = r.real(s, "omega0", false, rule::positive, "must be > 0"))
+    if (const auto v = r.real(s, "omega0", false, rule::positive, "must be > 0")) {
       run.omega0 = *v;
-    else
+      // The library's domain (structure/admissible_structure.hpp).
+      if (const DomainCheck c = check_reference_frequency_domain(*v); !c) {
+        r.error(s.find("omega0"), s.field("omega0"), c.message);
+        ok = false;
+      }
+    } else {
       ok = false;
+    }
   }
 }
 
@@ -88,13 +95,22 @@ void read_blade(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
                 message_number(b.r_alpha) + ", x_alpha = " + message_number(b.x_alpha) + ")");
     ok = false;
   }
+  // The library's domain of a blade (structure/admissible_structure.hpp), at the field it
+  // names; the frequency ratios against omega0 (the case's, or this blade's omega_alpha: the
+  // mean of a tuned row).
+  if (!ok) return;
+  const DomainCheck c = check_blade_domain(b, run.omega0.value_or(b.omega_alpha));
+  if (c) return;
+  const Found at = s.find(c.field);  // an optional field left out has an admissible default
+  r.error(at ? at : root.find("blade"), s.field(c.field), c.message);
+  ok = false;
 }
 
 void read_aero(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   const Scope aero = r.child(root, "aero");
   r.check_keys(aero, {"terms"});
   if (aero.find("terms")) {
-    if (const auto t = r.integer(aero, "terms", false, 0, 400))
+    if (const auto t = r.integer(aero, "terms", false, 0, AeroDomain::terms_max))
       run.aero.terms = static_cast<int>(*t);
     else
       ok = false;

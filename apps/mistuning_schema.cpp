@@ -9,6 +9,7 @@
 
 #include "blade_csv.hpp"
 #include "case_schema.hpp"
+#include "input_file.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -153,11 +154,20 @@ void read_table_file(Reader& r, const Scope& s, const RunSpec& run, Mistuning& m
     ok = false;
     return;
   }
+  // A device (/dev/zero), a FIFO (opening it blocks) or a huge file is refused before it is
+  // opened (input_file.hpp).
+  if (const std::string p = input_file_problem(resolved, "a CSV file", kMaxTableFileBytes);
+      !p.empty() && p.rfind("cannot", 0) != 0) {
+    r.error(s.find("file"), s.field("file"), "'" + resolved + "' " + p);
+    ok = false;
+    return;
+  }
   if (!std::ifstream(resolved)) {
     r.error(s.find("file"), s.field("file"), "cannot read '" + resolved + "'");
     ok = false;
     return;
   }
+
   std::string problem;
   const auto columns = read_blade_csv({resolved, run.blades, column, m.spec.field}, problem);
   if (!columns) {

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "bladerow/structure/admissible_structure.hpp"
 #include "structure/validation.hpp"
 
 namespace bladerow {
@@ -20,6 +21,9 @@ void BladeRow::validate() const {
     }
   }
   if (omega0) detail::require_positive("BladeRow: ", "omega0", *omega0);
+  // The admissible domain of every solver (admissible_structure.hpp).
+  if (const DomainCheck c = check_row_domain(*this); !c)
+    throw std::invalid_argument("BladeRow: " + c.message);
 }
 
 BladeRow make_tuned_row(int blades, const BladeProperties& blade, DofModel dof) {
