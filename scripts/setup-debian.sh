@@ -23,6 +23,8 @@ packages=(
   python3-dev pybind11-dev python3-pytest
   # formatting (.clang-format at the repository root)
   clang-format
+  # fuzzing (fuzz/: libFuzzer and the sanitizer runtimes come with clang's compiler-rt)
+  clang libclang-rt-dev
 )
 
 if [ "$(id -u)" -eq 0 ]; then
