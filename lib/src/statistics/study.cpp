@@ -162,7 +162,13 @@ void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<Sam
 void flutter_record(const PreparedStudy& st, const BladeRow& row, SampleRecord& rec) {
   Problem p(row, AeroSource::tables(st.flutter_tables, "study tables"));
   p.k_range = st.spec.flutter->range;
-  const FlutterResult f = solve_flutter(p, st.spec.flutter->options);
+  // Only the flutter point is recorded: the critical search (flutter_search.hpp,
+  // FlutterSearchMode) unless the study's options ask for another one.
+  AnalysisOptions options = st.spec.flutter->options;
+  if (options.flutter.search == FlutterSearchMode::Automatic) {
+    options.flutter.search = FlutterSearchMode::Critical;
+  }
+  const FlutterResult f = solve_flutter(p, options);
   rec.status = f.status;
   if (!f.IsSolutionUsable()) {
     rec.message = f.message;
