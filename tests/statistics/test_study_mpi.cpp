@@ -23,9 +23,12 @@ using namespace stats_test;
 MpiSession* session = nullptr;
 
 /// full_spec with 5 samples per level (10 items: on 3 ranks 4/3/3) and the blades kept;
-/// threads 1 and 2 alternate with the rank.
+/// threads 1 and 2 alternate with the rank. Without the flutter search, to keep the sanitizer
+/// run short (LSan unwinds every allocation's stack slowly there, CMakeLists.txt): its records
+/// are plain SampleRecords like the others (the transport test covers +inf and NaN values).
 StudySpec mpi_spec() {
   StudySpec s = full_spec();
+  s.flutter.reset();
   s.samples = 5;
   s.keep_blades = true;
   return s;
@@ -63,7 +66,7 @@ TEST(StudyMpi, RankZeroEqualsOneProcessBitForBit) {
   one.threads = 1;
   const StudyResult ref = run_study(spec, one);
   ASSERT_EQ(ref.status, Status::Converged) << ref.message;
-  ASSERT_EQ(r.records.size(), 2u * 5u * 5u);
+  ASSERT_EQ(r.records.size(), 2u * 5u * 4u);
   expect_identical(r.records, ref.records);
   expect_same_blades(r.blades, ref.blades);
   ASSERT_EQ(r.tuned_peaks.size(), ref.tuned_peaks.size());
@@ -94,7 +97,6 @@ TEST(StudyMpi, MoreRanksThanSamples) {
   StudySpec spec = mpi_spec();
   spec.levels = {0.01};
   spec.samples = 1;
-  spec.flutter.reset();
   const StudyResult r = run_study_mpi(*session, spec);
   ASSERT_EQ(r.status, Status::Converged) << r.message;
   if (session->is_root()) {
