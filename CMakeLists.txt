@@ -14,6 +14,7 @@ endif()
 
 set(CMAKE_CXX_EXTENSIONS OFF)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(bladerowPrecompiledHeaders)  # BLADEROW_PCH, bladerow_precompile()
 
 # Warnings are a per-target property (never global flags); see bladerow_warnings().
 add_library(bladerow_warnings INTERFACE)

@@ -11,6 +11,8 @@ find_package(tomlplusplus 3 REQUIRED)
 find_package(Threads REQUIRED)
 target_link_libraries(bladerow_cli PRIVATE bladerow::bladerow bladerow_warnings tomlplusplus::tomlplusplus
                                            Threads::Threads)
+# Eigen/Dense and the standard headers parsed once (cmake/bladerowPrecompiledHeaders.cmake).
+bladerow_precompile(bladerow_cli HEADERS ${BLADEROW_PCH_LIBRARY_HEADERS})
 target_compile_definitions(bladerow_cli PRIVATE
   BLADEROW_SOURCE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_results.py")
 include(GNUInstallDirs)

@@ -20,3 +20,5 @@ if(BLADEROW_WITH_MPI)  # optional (cmake/bladerowDependencies.cmake): src/statis
   target_compile_definitions(bladerow PRIVATE BLADEROW_HAVE_MPI=1)
 endif()
 set_target_properties(bladerow PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Eigen/Dense and the standard headers parsed once (cmake/bladerowPrecompiledHeaders.cmake).
+bladerow_precompile(bladerow HEADERS ${BLADEROW_PCH_LIBRARY_HEADERS})
