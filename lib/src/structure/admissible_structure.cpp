@@ -38,22 +38,31 @@ DomainCheck in_range(const char* field, const std::string& label, double value, 
 }  // namespace
 
 DomainCheck check_blade_domain(const BladeProperties& b) {
+  // Plain numbers first: validate() runs this for every blade of every row (2^20 blades), so
+  // a message is built only for a value outside its range.
+  struct Range {
+    const char* field;
+    const char* label;
+    double value, lo, hi;
+    const char* why;
+  };
   const char* freq_why = "any unit common to the row; only the ratios to omega0 enter";
-  for (const DomainCheck& c :
-       {in_range("mu", "mu (mass ratio)", b.mu, D::mu_min, D::mu_max,
-                 "further out the aerodynamic and structural parts differ by > 1e10"),
-        in_range("r_alpha", "r_alpha (radius of gyration, semichords)", b.r_alpha, D::r_alpha_min,
-                 D::r_alpha_max, ""),
-        in_range("x_alpha", "x_alpha (static unbalance, semichords)", b.x_alpha, -D::x_alpha_max,
-                 D::x_alpha_max, ""),
-        in_range("a", "a (elastic axis, semichords)", b.a, -AeroDomain::elastic_axis_max,
-                 AeroDomain::elastic_axis_max, "the moment coefficients grow like a^2"),
-        in_range("omega_h", "omega_h", b.omega_h, D::frequency_min, D::frequency_max, freq_why),
-        in_range("omega_alpha", "omega_alpha", b.omega_alpha, D::frequency_min, D::frequency_max,
-                 freq_why),
-        in_range("zeta_h", "zeta_h (damping ratio)", b.zeta_h, 0.0, D::zeta_max, ""),
-        in_range("zeta_alpha", "zeta_alpha (damping ratio)", b.zeta_alpha, 0.0, D::zeta_max, "")})
-    if (!c) return c;
+  const Range ranges[] = {
+      {"mu", "mu (mass ratio)", b.mu, D::mu_min, D::mu_max,
+       "further out the aerodynamic and structural parts differ by > 1e10"},
+      {"r_alpha", "r_alpha (radius of gyration, semichords)", b.r_alpha, D::r_alpha_min,
+       D::r_alpha_max, ""},
+      {"x_alpha", "x_alpha (static unbalance, semichords)", b.x_alpha, -D::x_alpha_max,
+       D::x_alpha_max, ""},
+      {"a", "a (elastic axis, semichords)", b.a, -AeroDomain::elastic_axis_max,
+       AeroDomain::elastic_axis_max, "the moment coefficients grow like a^2"},
+      {"omega_h", "omega_h", b.omega_h, D::frequency_min, D::frequency_max, freq_why},
+      {"omega_alpha", "omega_alpha", b.omega_alpha, D::frequency_min, D::frequency_max, freq_why},
+      {"zeta_h", "zeta_h (damping ratio)", b.zeta_h, 0.0, D::zeta_max, ""},
+      {"zeta_alpha", "zeta_alpha (damping ratio)", b.zeta_alpha, 0.0, D::zeta_max, ""}};
+  for (const Range& r : ranges)
+    if (!(std::isfinite(r.value) && r.lo <= r.value && r.value <= r.hi))
+      return in_range(r.field, r.label, r.value, r.lo, r.hi, r.why);
   // The section mass matrix [1 x; x r^2] (eq. 7, over m b^2) positive definite and not
   // nearly singular.
   const double r2 = b.r_alpha * b.r_alpha;
@@ -73,6 +82,11 @@ DomainCheck check_blade_domain(const BladeProperties& b) {
 
 DomainCheck check_blade_domain(const BladeProperties& b, double omega0) {
   if (DomainCheck c = check_blade_domain(b); !c) return c;
+  const double rh = b.omega_h / omega0, ra = b.omega_alpha / omega0;
+  const auto in = [](double v) {
+    return D::frequency_ratio_min <= v && v <= D::frequency_ratio_max;
+  };
+  if (in(rh) && in(ra)) return {};
   const char* why = "the eigenvalues gamma = (omega0/omega)^2 would span more than 1e12";
   if (DomainCheck c = in_range("omega_h", "omega_h/omega0", b.omega_h / omega0,
                                D::frequency_ratio_min, D::frequency_ratio_max, why);
