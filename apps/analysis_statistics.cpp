@@ -13,6 +13,7 @@
 #include "analysis_statistics_checkpoint.hpp"
 #include "analysis_statistics_driver.hpp"
 #include "bladerow/statistics/counter_random.hpp"
+#include "bladerow/statistics/study_mpi.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -126,10 +127,34 @@ std::vector<SampleBlade> sample_blades(const PreparedStudy& st) {
   return out;
 }
 
+/// Under mpirun: every rank computes its share, rank 0 (this process) gathers and writes.
+std::vector<SampleRecord> run_on_ranks(const AnalysisContext& ctx, const std::string& stage,
+                                       int& threads) {
+  const StatisticsAnalysis& a = *ctx.run.statistics;
+  const int t = ctx.options.threads > 0 ? ctx.options.threads : a.threads;
+  StudyResult r = run_study_on_ranks(study_spec(ctx.run), t, [&](std::size_t done, std::size_t n) {
+    ctx.progress.stage(stage + std::to_string(done) + "/" + std::to_string(n) + " samples on " +
+                       std::to_string(mpi_session()->size()) + " ranks");
+  });
+  ctx.progress.advance(units(ctx.run));
+  threads = r.threads;
+  return std::move(r.records);
+}
+
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   const RunSpec& run = ctx.run;
   const StatisticsAnalysis& a = *run.statistics;
   const std::string stage = stage_prefix(run) + "statistics: ";
+  if (mpi_session() != nullptr) {
+    const PreparedStudy st = prepare_study(study_spec(run));  // the tuned peaks for the json
+    int threads = 1;
+    const std::vector<SampleRecord> records = run_on_ranks(ctx, stage, threads);
+    write_samples_csv(ctx.dir, records);
+    write_statistics_csv(ctx.dir, records, a.confidence);
+    if (a.keep_blades) write_sample_blades_csv(ctx.dir, sample_blades(st));
+    study_json(j, run, st, records, threads, 0);
+    return path_text(st.spec) + " on " + std::to_string(mpi_session()->size()) + " MPI ranks";
+  }
   ctx.progress.stage(stage + "the tuned reference");
   const PreparedStudy st = prepare_study(study_spec(run));
   const std::size_t per_level = static_cast<std::size_t>(a.samples);

@@ -32,8 +32,10 @@
 #include <iostream>
 #include <system_error>
 
+#include "analysis_statistics.hpp"
 #include "analysis_statistics_checkpoint.hpp"
 #include "args.hpp"
+#include "bladerow/statistics/study_mpi.hpp"
 #include "bladerow/version.hpp"
 #include "case_reader.hpp"
 #include "command.hpp"
@@ -304,6 +306,11 @@ RunOptions study_options(const PositionalArgs& p, const Case& c, const fs::path&
   RunOptions o;
   bool study = false;
   for (const RunSpec& run : c.runs) study |= run.statistics.has_value();
+  if (study && mpi_session() != nullptr) {  // no checkpoint under mpirun
+    if (p.has("--resume")) throw UsageError("bladerow run: --resume is not available under mpirun");
+    if (p.has("--threads")) o.threads = std::atoi(p.value("--threads").c_str());
+    return o;
+  }
   if (!study) {
     for (const char* flag : {"--resume", "--threads"})
       if (p.has(flag))
@@ -360,6 +367,14 @@ int run_run(const std::vector<std::string>& args, std::ostream& out) {
   const fs::path base = writable_base(target);
   const RunOptions options = study_options(p, c, base, target, p.has("--quiet"));
 
+  // Under mpirun the ranks other than 0 compute their share of every study and write nothing.
+  if (const MpiSession* m = mpi_session(); m != nullptr && !m->is_root()) {
+    for (const RunSpec& run : c.runs)
+      if (run.statistics)
+        run_study_on_ranks(study_spec(run),
+                           options.threads > 0 ? options.threads : run.statistics->threads, {});
+    return kExitOk;
+  }
   install_interrupt_handlers();
   const std::string tmp = make_temp_dir(base, target);
   std::vector<fs::path> created;  // parent folders made at the rename (removed on failure)

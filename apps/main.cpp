@@ -13,7 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "analysis_statistics.hpp"
 #include "args.hpp"
+#include "bladerow/statistics/study_mpi.hpp"
 #include "bladerow/version.hpp"
 #include "command.hpp"
 
@@ -67,6 +69,10 @@ int check_stdout(int status) {
 
 int main(int argc, char** argv) {
   try {
+    // MPI only when started by mpirun (statistics/study_mpi.hpp): [statistics] studies split
+    // their samples over the ranks, rank 0 writes (apps/analysis_statistics_mpi.cpp).
+    const bladerow::MpiSession mpi(&argc, &argv);
+    bladerow::cli::set_mpi_session(&mpi);
     return check_stdout(dispatch(std::vector<std::string>(argv + 1, argv + argc)));
   } catch (const bladerow::cli::UsageError& e) {
     std::cerr << e.what() << "\n";
