@@ -1,4 +1,4 @@
-// [flutter]: the flutter search of the case's row over a k range (the library's find_flutter
+// [flutter]: the flutter search of the case's row over a k range (the façade's solve_flutter
 // through flutter_engine.hpp). Writes the flutter tables (flutter_tables.hpp) with
 // parameter = none, value = nan.
 #include "analysis_registry.hpp"
@@ -15,15 +15,15 @@ void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   const KRange& range = ctx.run.flutter->range;
   ctx.progress.stage(stage_prefix(ctx.run) + "flutter search");
-  const FlutterOutcome o = ctx.engine.flutter(ctx.row, range);
+  const FlutterSummary s = ctx.engine.flutter(ctx.row, range);
   ctx.progress.advance(1.5 * range.k_points);
   FlutterTables tables(ctx.dir);
-  tables.add("none", kNaN, o);
+  tables.add("none", kNaN, s);
   tables.close();
   j.begin_object("flutter");
   range_json(j, range);
-  outcome_json(j, o);
-  j.value("solver", o.path).value("blocks", o.groups);
+  outcome_json(j, s, range);
+  j.value("solver", s.path).value("blocks", s.groups);
   j.value("search", FlutterEngine::backend_name());
   tables_json(j, flutter_table_names());
   j.end_object();

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 
 namespace bladerow::cli {
@@ -17,13 +18,9 @@ double unknowns(int blades, DofModel dof) {
   return static_cast<double>(blades) * dofs_per_blade(dof);
 }
 
-bool automatic(const SolverSpec& s) {
-  return s.method == "automatic" || s.method == "auto";
-}
-
 /// The eigen-solver of [flutter], [rootlocus], [sweep] and all-modes [modes] is the tuned one.
 bool tuned_eigen(const RunSpec& run, const BladeRow& row) {
-  return run.solver == SolverMethod::Tuned || (automatic(run.solver_spec) && is_tuned(row));
+  return run.solver == Method::Tuned || (run.solver == Method::Automatic && is_tuned(row));
 }
 
 std::string needs(double bytes, const SolverSpec& s) {
@@ -73,8 +70,9 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
   const bool eigen_searches = run.flutter || run.rootlocus || run.sweep;
 
   // A forced library path must serve every analysis of the case.
-  if (spec.forced) {
-    const SolverChoice f = *spec.forced;
+  const std::optional<SolverChoice> forced = forced_path(run.solver);
+  if (forced) {
+    const SolverChoice f = *forced;
     const bool response_or_modes_only = f == SolverChoice::Woodbury || f == SolverChoice::Krylov ||
                                         f == SolverChoice::Schur || f == SolverChoice::Truncated;
     if (response_or_modes_only && eigen_searches) {
@@ -106,11 +104,11 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
 
   if (run.modes) {
     const bool count = run.modes->count.has_value();
-    const bool forced_dense = spec.dense_formulation() || spec.forced == SolverChoice::Dense;
+    const bool forced_dense = is_dense_method(run.solver);
     double bytes = 0.0;
     std::string what;
     if (!count) {
-      if (tuned_eigen(run, row) || spec.forced == SolverChoice::Woodbury) {
+      if (tuned_eigen(run, row) || run.solver == Method::Woodbury) {
         bytes = modes_bytes(n_blades, n);
         what = "[modes] without count keeps all " + size + " modes of " + std::to_string(n_blades) +
                " blades";
@@ -123,7 +121,7 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
       bytes = dense_eigen_bytes(n_blades, run.dof);
       what = "[modes] with solver.method " + method + " is a dense eigen-solve of " + size + ": " +
              needs(bytes, spec) + "; use automatic (shift-invert Arnoldi)";
-    } else if (spec.forced == SolverChoice::Woodbury) {
+    } else if (run.solver == Method::Woodbury) {
       bytes = modes_bytes(n_blades, n);
       what = "[modes] with solver.method 'woodbury' computes all " + size +
              " modes (secular equation): " + needs(bytes, spec) + "; use automatic or krylov";
@@ -134,13 +132,13 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
   if (run.response) {
     double bytes = 0.0;
     std::string what;
-    if (spec.dense_formulation() || spec.forced == SolverChoice::Dense) {
+    if (is_dense_method(run.solver)) {
       bytes = std::max(dense_response_bytes(n_blades, run.dof),
                        run.response->refine ? dense_eigen_bytes(n_blades, run.dof) : 0.0);
       what = "[response] with solver.method " + method + " is a dense LU of " + size +
              (run.response->refine ? " (and a dense eigen-solve for the refinement)" : "") +
              " per frequency: " + needs(bytes, spec) + "; use automatic";
-    } else if (spec.forced == SolverChoice::Schur) {
+    } else if (run.solver == Method::Schur) {
       bytes = schur_sweep_bytes(n_blades, run.dof);
       what = "[response] with solver.method 'schur' is a dense Schur form of " + size + ": " +
              needs(bytes, spec) + "; use automatic or krylov";
@@ -152,7 +150,7 @@ std::vector<PathProblem> check_paths(const RunSpec& run, const BladeRow& row) {
   // solve (flutter/eigen_strategy.hpp: tuned and periodic rows in small blocks, the
   // least-stable subset above N d = 512 under automatic); only the dense paths need memory.
   if (eigen_searches) {
-    const EigenStrategy strategy = make_eigen_strategy(flutter_backend(run.solver));
+    const EigenStrategy strategy = make_eigen_strategy(*eigen_backend(eigen_method(run.solver)));
     std::vector<BladeRow> rows{row};
     if (run.sweep) {
       for (double v : run.sweep->values) {

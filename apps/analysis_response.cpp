@@ -283,9 +283,8 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
 double units(const RunSpec& run) {
   const ResponseAnalysis& a = *run.response;
   const double n = static_cast<double>(run.blades) * dofs_per_blade(run.dof);
-  const bool resonances = n <= kAllResonancesMaxUnknowns || run.solver_spec.dense_formulation() ||
-                          run.solver_spec.forced == SolverChoice::Schur ||
-                          run.solver_spec.forced == SolverChoice::Dense;
+  const bool resonances =
+      n <= kAllResonancesMaxUnknowns || is_dense_method(run.solver) || run.solver == Method::Schur;
   const double grid = !a.refine    ? a.points
                       : resonances ? a.points + 11.0 * n * 0.5
                                    : 4.0 * a.points;

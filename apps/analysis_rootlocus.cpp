@@ -15,12 +15,13 @@ void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   ctx.progress.stage(stage_prefix(ctx.run) + "root locus");
   const KRange& range = ctx.run.rootlocus->range;
-  const Locus locus = ctx.engine.root_locus(ctx.row, range);
+  EigenPath path;
+  const RootLocus locus = ctx.engine.root_locus(ctx.row, range, path);
   ctx.progress.advance(range.k_points);
   CsvWriter eig(table_path(ctx.dir, "eigenvalues.csv"), eigen_table_columns());
   for (std::size_t i = 0; i < locus.k.size(); ++i)
     for (int b = 0; b < locus.branches; ++b) {
-      const LocusPoint& p = locus.points[i][static_cast<std::size_t>(b)];
+      const BranchPoint& p = locus.points[i][static_cast<std::size_t>(b)];
       add_eigen_row(eig, locus.k[i], b, p.gamma, p.frequency, p.dominant_r);
     }
   eig.close();
@@ -30,7 +31,7 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   j.value("k_values", static_cast<long>(locus.k.size())).value("branches", locus.branches);
   j.value("eigen_solves", locus.eigen_solves);
   j.value("mode_column", "branch index (tracked from k_max down, continuous in k)");
-  j.value("solver", locus.path).value("blocks", locus.groups);
+  j.value("solver", path.path).value("blocks", path.groups);
   j.value("tracking", FlutterEngine::backend_name());
   tables_json(j, rootlocus_analysis().tables);
   j.end_object();

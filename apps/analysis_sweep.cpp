@@ -37,12 +37,12 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
     ctx.progress.stage(stage_prefix(ctx.run) + "sweep " + name + " = " + format_double(v) + " (" +
                        std::to_string(i + 1) + "/" + std::to_string(sweep.values.size()) + ")");
     const BladeRow row = sweep_row(ctx.run, sweep.parameter, v);
-    const FlutterOutcome o = ctx.engine.flutter(row, sweep.range);
-    tables.add(name, v, o);
+    const FlutterSummary s = ctx.engine.flutter(row, sweep.range);
+    tables.add(name, v, s);
     j.begin_object();
     j.value("value", v);
-    outcome_json(j, o);
-    j.value("solver", o.path);
+    outcome_json(j, s, sweep.range);
+    j.value("solver", s.path);
     j.end_object();
     ctx.progress.advance(1.5 * sweep.range.k_points);
   }

@@ -1,29 +1,63 @@
 #include "case.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
+#include <utility>
 
 namespace bladerow::cli {
 
-std::string ToString(SolverMethod method) {
-  switch (method) {
-    case SolverMethod::Automatic:
-      return "automatic";
-    case SolverMethod::EMatrix:
-      return "e-matrix";
-    case SolverMethod::Physical:
-      return "physical";
-    case SolverMethod::Tuned:
-      return "tuned";
-  }
-  return "?";
+namespace {
+
+/// The earlier spellings of solver.method and the Method each names.
+const std::vector<std::pair<std::string, Method>>& method_aliases() {
+  static const std::vector<std::pair<std::string, Method>> aliases = {
+      {"auto", Method::Automatic},
+      {"e-matrix", Method::DenseEMatrix},
+      {"physical", Method::DensePhysical},
+      {"dense", Method::DensePhysical}};
+  return aliases;
 }
 
+/// The façade's methods the tool serves (not Periodic, which it does not offer).
+const std::vector<Method>& tool_methods() {
+  static const std::vector<Method> methods = {
+      Method::Automatic, Method::DenseEMatrix, Method::DensePhysical, Method::Tuned,
+      Method::Woodbury,  Method::Krylov,       Method::Schur,         Method::Truncated};
+  return methods;
+}
+
+}  // namespace
+
 const std::vector<std::string>& solver_method_names() {
-  static const std::vector<std::string> names = {"automatic", "e-matrix", "physical", "auto",
-                                                 "dense",     "tuned",    "woodbury", "krylov",
-                                                 "schur",     "truncated"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Method m : tool_methods()) n.push_back(ToString(m));
+    for (const auto& [name, method] : method_aliases()) n.push_back(name);
+    return n;
+  }();
   return names;
+}
+
+Method solver_method_from_name(const std::string& name) {
+  for (const Method m : tool_methods())
+    if (ToString(m) == name) return m;
+  for (const auto& [alias, method] : method_aliases())
+    if (alias == name) return method;
+  throw std::invalid_argument("solver.method '" + name + "' is not admissible");
+}
+
+bool is_dense_method(Method method) {
+  return method == Method::DenseEMatrix || method == Method::DensePhysical;
+}
+
+std::optional<SolverChoice> forced_path(Method method) {
+  if (method == Method::Automatic || is_dense_method(method)) return std::nullopt;
+  return solver_choice(method);
+}
+
+Method eigen_method(Method method) {
+  return method == Method::Tuned || is_dense_method(method) ? method : Method::Automatic;
 }
 
 std::string ToString(SweepParameter parameter) {

@@ -14,6 +14,7 @@
 #include "bladerow/aero/cascade_geometry.hpp"
 #include "bladerow/aero/whitehead.hpp"
 #include "bladerow/fast/solver_choice.hpp"
+#include "bladerow/method.hpp"
 #include "bladerow/structure/blade_properties.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/dof_model.hpp"
@@ -22,33 +23,35 @@
 
 namespace bladerow::cli {
 
-/// The eigen-solver of the flutter engine (flutter_engine.hpp: [flutter], [rootlocus], [sweep]
-/// and all-modes [modes]; results.json records what was used).
-///  * Automatic: the tuned per-r blocks when the row is tuned, else a dense form.
-///  * EMatrix / Physical: the two dense formulations (solvers/formulation.hpp), always.
-///  * Tuned: the per-r blocks; only for a tuned row (validated).
-enum class SolverMethod { Automatic, EMatrix, Physical, Tuned };
-/// "automatic", "e-matrix", "physical", "tuned".
-std::string ToString(SolverMethod method);
-
-/// `[solver]`: solver.method in either vocabulary, and the limits of the run.
-///  * the app's names: "automatic" (= the library's "auto"), "e-matrix", "physical" (the dense
-///    formulations of solvers/, for every analysis);
-///  * the library's SolverChoice names (fast/solver_choice.hpp): "auto", "dense", "tuned",
-///    "woodbury", "krylov", "schur", "truncated", forcing that path for [response] and [modes]
-///    (case_schema.cpp rejects a forced path that does not serve an analysis of the case).
+/// `[solver]`: solver.method as the case writes it, and the limits of the run. The method itself
+/// is RunSpec::solver, a Method of the library's façade (bladerow/method.hpp, one vocabulary):
+///  * "automatic", "dense-e-matrix", "dense-physical", "tuned", "woodbury", "krylov", "schur",
+///    "truncated" (ToString(Method));
+///  * the earlier spellings, still accepted: "auto" (automatic), "e-matrix" (dense-e-matrix),
+///    "physical" and "dense" (dense-physical).
+/// What each serves: the flutter search, root locus and sweeps take automatic, the two dense
+/// forms or tuned (their eigen-solver, eigen_method()); [response] and [modes] every one but a
+/// response-only path (schur, truncated) for [modes] and krylov for all modes (case_schema.cpp
+/// rejects a method that does not serve an analysis of the case, analysis_paths.hpp).
 struct SolverSpec {
-  std::string method = "automatic";    ///< as the case writes it
-  std::optional<SolverChoice> forced;  ///< a library path forced; unset: automatic or e-matrix /
-                                       ///< physical (then RunSpec::solver says which)
-  int threads = 1;                     ///< KrylovOptions::threads of response sweeps, >= 1
-  double memory_limit_gib = 8.0;       ///< dense analyses needing more are rejected, > 0
-
-  /// The app's dense formulations: "e-matrix", "physical" ("dense" is the library's physical).
-  bool dense_formulation() const { return method == "e-matrix" || method == "physical"; }
+  std::string method = "automatic";  ///< as the case writes it (results.json "requested")
+  int threads = 1;                   ///< KrylovOptions::threads of response sweeps, >= 1
+  double memory_limit_gib = 8.0;     ///< dense analyses needing more are rejected, > 0
 };
-/// Every admissible solver.method, the app's names first.
+/// Every admissible solver.method: ToString(Method) of the methods the tool serves, then the
+/// earlier spellings.
 const std::vector<std::string>& solver_method_names();
+/// The Method a name of solver_method_names() names; throws std::invalid_argument otherwise.
+Method solver_method_from_name(const std::string& name);
+/// DenseEMatrix or DensePhysical: the dense formulations of solvers/ for every analysis.
+bool is_dense_method(Method method);
+/// The fast path (fast/solver_choice.hpp) that `method` forces on [response] and [modes]:
+/// Tuned, Woodbury, Krylov, Schur, Truncated; nullopt for automatic and the dense forms.
+std::optional<SolverChoice> forced_path(Method method);
+/// The eigen-solver of the flutter search, root locus, sweeps and all-modes [modes]: the method
+/// itself for automatic, the dense forms and tuned; automatic for the fast paths (which the
+/// eigen searches do not take).
+Method eigen_method(Method method);
 
 /// The k range of a root locus or a flutter search (flutter/k_grid.hpp).
 struct KRange {
@@ -126,8 +129,8 @@ struct RunSpec {
   BladeProperties blade;  ///< the tuned blade
   std::vector<Mistuning> mistuning;
   AeroOptions aero;
-  SolverMethod solver = SolverMethod::Automatic;  ///< the flutter engine's eigen-solver
-  SolverSpec solver_spec;                         ///< solver.method as given, the limits
+  Method solver = Method::Automatic;  ///< solver.method (SolverSpec)
+  SolverSpec solver_spec;             ///< solver.method as given, the limits
 
   std::optional<ModesAnalysis> modes;
   std::optional<RootLocusAnalysis> rootlocus;

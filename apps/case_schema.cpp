@@ -117,30 +117,14 @@ void read_aero(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   }
 }
 
-/// solver.method in either vocabulary (case.hpp SolverSpec) -> the flutter engine's solver
-/// and the library path it forces, if any.
-void set_solver_method(RunSpec& run, const std::string& name) {
-  run.solver_spec.method = name;
-  // The flutter engine's eigen-solver; "dense" is the library's physical formulation.
-  if (name == "e-matrix")
-    run.solver = SolverMethod::EMatrix;
-  else if (name == "physical" || name == "dense")
-    run.solver = SolverMethod::Physical;
-  else if (name == "tuned")
-    run.solver = SolverMethod::Tuned;
-  else
-    run.solver = SolverMethod::Automatic;
-  if (name != "automatic" && name != "auto" && !run.solver_spec.dense_formulation())
-    run.solver_spec.forced = SolverChoiceFromString(name);
-}
-
 void read_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   const Scope solver = r.child(root, "solver");
   r.check_keys(solver, {"method", "threads", "memory_limit_gib"});
   if (solver.find("method")) {
-    if (const auto i = r.choice(solver, "method", false, solver_method_names()))
-      set_solver_method(run, solver_method_names()[*i]);
-    else
+    if (const auto i = r.choice(solver, "method", false, solver_method_names())) {
+      run.solver_spec.method = solver_method_names()[*i];
+      run.solver = solver_method_from_name(run.solver_spec.method);
+    } else
       ok = false;
   }
   if (solver.find("threads")) {
@@ -161,6 +145,7 @@ void read_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
 void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   for (const Analysis* a : analyses())
     if (const Scope s = r.child(root, a->key); !s.empty()) a->read(r, s, run, ok);
+  if (run.statistics) check_statistics_case(r, root, run, ok);
 
   int count = 0;
   for (const Analysis* a : analyses()) count += a->present(run);
@@ -177,7 +162,6 @@ void read_analyses(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
       const Analysis& a = *all[i];
       const Analysis& b = *all[j];
       if (!a.present(run) || !b.present(run) || a.tables.front() != b.tables.front()) continue;
-  if (run.statistics) check_statistics_case(r, root, run, ok);
       r.error(root.find(b.key), root.field(b.key),
               "[" + std::string(a.key) + "] and [" + b.key + "] both write " + a.tables.front() +
                   ": use one per case (or per variant)");
@@ -198,7 +182,7 @@ void check_sweep_rows(Reader& r, const Scope& root, const RunSpec& run) {
   for (const double v : run.sweep->values) {
     try {
       const BladeRow row = sweep_row(run, run.sweep->parameter, v);
-      if (run.solver == SolverMethod::Tuned && !is_tuned(row)) {
+      if (run.solver == Method::Tuned && !is_tuned(row)) {
         r.error(
             values, s.field("values"),
             "value " + message_number(v) + " gives a mistuned row, but solver.method is 'tuned'");
@@ -262,7 +246,7 @@ void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
   const Found where = mistuning_table ? mistuning_table : blade_table;
   try {
     const BladeRow row = build_row(run);
-    if (run.solver == SolverMethod::Tuned && !is_tuned(row)) {
+    if (run.solver == Method::Tuned && !is_tuned(row)) {
       r.error(root.find("solver"), root.field("solver.method"),
               "'tuned' needs a tuned row, but the mistuning makes the blades differ");
     }
@@ -337,6 +321,7 @@ RunSpec read_run(Reader& r, const Scope& root, bool& ok) {
   RunSpec run;
   read_row(r, root, run, ok);
   read_blade(r, root, run, ok);
+  if (root.find("statistics")) run.statistics.emplace();  // [mistuning]'s seed rule
   read_mistuning(r, root, run, ok);
   read_aero(r, root, run, ok);
   read_solver(r, root, run, ok);
@@ -346,4 +331,3 @@ RunSpec read_run(Reader& r, const Scope& root, bool& ok) {
 }
 
 }  // namespace bladerow::cli
-  if (root.find("statistics")) run.statistics.emplace();  // [mistuning]'s seed rule

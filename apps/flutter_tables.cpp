@@ -1,6 +1,8 @@
 // The tables of a flutter search (flutter_tables.hpp).
 #include "flutter_tables.hpp"
 
+#include <sstream>
+
 #include "analysis.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 
@@ -15,7 +17,49 @@ const std::vector<std::string> kCrossingColumns = {"parameter",  "value",    "br
 const std::vector<std::string> kFlutterModeColumns = {"parameter", "value",    "blade",   "h_re",
                                                       "h_im",      "alpha_re", "alpha_im"};
 
+/// The flutter point of a search: the critical crossing when the status is flutter or
+/// not-converged (k_F, nu_F, V_F, omega_F, dominant r, mode), else NaN / -1 / none.
+struct FlutterPoint {
+  double k_F = kNaN, nu_F = kNaN, V_F = kNaN, omega_F = kNaN;
+  int dominant_r = -1;
+  const Eigenmode* mode = nullptr;
+};
+
+FlutterPoint flutter_point(const FlutterSummary& s) {
+  FlutterPoint p;
+  const bool point = s.status == FlutterStatus::Flutter || s.status == FlutterStatus::NotConverged;
+  if (!point || s.critical() == nullptr) return p;
+  const FlutterCrossing& c = *s.critical();
+  p.k_F = c.k;
+  p.nu_F = c.nu_bar;
+  p.V_F = c.speed;
+  p.omega_F = c.omega_ratio();
+  p.dominant_r = c.dominant_phases.empty() ? c.mode.dominant_r : c.dominant_phases.front().r;
+  p.mode = &c.mode;
+  return p;
+}
+
+/// One line for results.json's "report".
+std::string report_line(const FlutterSummary& s, const FlutterPoint& p, const KRange& range) {
+  std::ostringstream out;
+  out.precision(8);
+  const std::string status = table_status(s.status);
+  if (s.status == FlutterStatus::Flutter || s.status == FlutterStatus::NotConverged) {
+    out << status << ": k_F = " << p.k_F << ", V_F/(b omega0) = " << p.V_F
+        << ", omega_F/omega0 = " << p.omega_F << ", dominant r = " << p.dominant_r;
+  } else if (s.status == FlutterStatus::StableOverRange) {
+    out << "stable over k in [" << range.k_min << ", " << range.k_max << "]";
+  } else {
+    out << status << " (k in [" << range.k_min << ", " << range.k_max << "])";
+  }
+  return out.str();
+}
+
 }  // namespace
+
+std::string table_status(FlutterStatus status) {
+  return status == FlutterStatus::StableOverRange ? "stable-in-range" : ToString(status);
+}
 
 const std::vector<std::string>& flutter_table_names() {
   static const std::vector<std::string> names = {"flutter.csv", "flutter_crossings.csv",
@@ -28,38 +72,39 @@ FlutterTables::FlutterTables(const std::string& dir)
       crossings_(table_path(dir, "flutter_crossings.csv"), kCrossingColumns),
       modes_(table_path(dir, "flutter_modes.csv"), kFlutterModeColumns) {}
 
-void FlutterTables::add(const std::string& parameter, double value, const FlutterOutcome& o) {
+void FlutterTables::add(const std::string& parameter, double value, const FlutterSummary& s) {
+  const FlutterPoint p = flutter_point(s);
   flutter_.add(parameter)
       .add(value)
-      .add(o.k_F)
-      .add(o.nu_F)
-      .add(o.V_F)
-      .add(o.omega_F)
-      .add(o.dominant_r)
-      .add(o.status);
+      .add(p.k_F)
+      .add(p.nu_F)
+      .add(p.V_F)
+      .add(p.omega_F)
+      .add(p.dominant_r)
+      .add(table_status(s.status));
   flutter_.end_row();
-  for (const Crossing& c : o.crossings) {
+  for (const FlutterCrossing& c : s.crossings) {
     crossings_.add(parameter)
         .add(value)
         .add(c.branch)
-        .add(std::string(c.onset ? "onset" : "recovery"))
+        .add(ToString(c.direction))
         .add(c.k)
         .add(c.nu_bar)
         .add(c.speed)
         .add(c.mu_bar)
-        .add(c.dominant_r)
+        .add(c.mode.dominant_r)
         .add(c.converged ? 1 : 0);
     crossings_.end_row();
   }
-  if (o.has_mode)
-    for (Eigen::Index s = 0; s < o.mode.blades.rows(); ++s) {
+  if (p.mode != nullptr)
+    for (Eigen::Index b = 0; b < p.mode->blades.rows(); ++b) {
       modes_.add(parameter)
           .add(value)
-          .add(static_cast<int>(s))
-          .add(o.mode.blades(s, 0).real())
-          .add(o.mode.blades(s, 0).imag())
-          .add(o.mode.blades(s, 1).real())
-          .add(o.mode.blades(s, 1).imag());
+          .add(static_cast<int>(b))
+          .add(p.mode->blades(b, 0).real())
+          .add(p.mode->blades(b, 0).imag())
+          .add(p.mode->blades(b, 1).real())
+          .add(p.mode->blades(b, 1).imag());
       modes_.end_row();
     }
 }
@@ -70,13 +115,14 @@ void FlutterTables::close() {
   modes_.close();
 }
 
-void outcome_json(JsonWriter& j, const FlutterOutcome& o) {
-  j.value("status", o.status).value("k_F", o.k_F).value("nu_F", o.nu_F).value("V_F", o.V_F);
-  j.value("omega_F", o.omega_F).value("dominant_r", o.dominant_r);
-  j.value("crossings", static_cast<long>(o.crossings.size())).value("eigen_solves", o.eigen_solves);
-  if (o.has_mode)
-    j.value("inverse_participation_ratio", inverse_participation_ratio(o.mode.blades));
-  j.value("report", o.report);
+void outcome_json(JsonWriter& j, const FlutterSummary& s, const KRange& range) {
+  const FlutterPoint p = flutter_point(s);
+  j.value("status", table_status(s.status)).value("k_F", p.k_F).value("nu_F", p.nu_F);
+  j.value("V_F", p.V_F).value("omega_F", p.omega_F).value("dominant_r", p.dominant_r);
+  j.value("crossings", static_cast<long>(s.crossings.size())).value("eigen_solves", s.eigen_solves);
+  if (p.mode != nullptr)
+    j.value("inverse_participation_ratio", inverse_participation_ratio(p.mode->blades));
+  j.value("report", report_line(s, p, range));
 }
 
 void range_json(JsonWriter& j, const KRange& range) {

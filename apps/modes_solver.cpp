@@ -39,11 +39,12 @@ EigenResult solve_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& 
   const SolverSpec& spec = run.solver_spec;
   const std::optional<int> count = run.modes->count;
   report = ModesReport();
-  const bool dense = spec.dense_formulation() || spec.forced == SolverChoice::Dense;
+  const bool dense = is_dense_method(run.solver);
+  const std::optional<SolverChoice> forced = forced_path(run.solver);
 
   if (!count || dense) {
     EigenResult res;
-    if (!dense && spec.forced == SolverChoice::Woodbury) {
+    if (run.solver == Method::Woodbury) {
       SecularEigenSummary s;
       res = eigen_secular(row, engine.table(k), SecularEigenOptions{}, &s);
       report.path = "woodbury";
@@ -63,8 +64,8 @@ EigenResult solve_modes(const RunSpec& run, const BladeRow& row, FlutterEngine& 
 
   const AeroTable& table = engine.table(k);
   SolverPlan plan = choose_solver(row, SolveRequest::LeastStable);
-  if (spec.forced) {
-    plan.solver = *spec.forced;
+  if (forced) {
+    plan.solver = *forced;
     plan.reason = "forced by solver.method";
   } else if (plan.solver == SolverChoice::Woodbury) {
     const double n = static_cast<double>(row.size()) * dofs_per_blade(row.dof);

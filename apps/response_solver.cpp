@@ -67,9 +67,11 @@ ResponseSolver::ResponseSolver(const BladeRow& row, const AeroTable& table, cons
     : impl_(std::make_unique<Impl>(row, table, run)) {
   Impl& m = *impl_;
   const SolverSpec& spec = m.spec();
-  if (spec.dense_formulation() || spec.forced == SolverChoice::Dense) {
+  const std::optional<SolverChoice> forced = forced_path(run.solver);
+  if (is_dense_method(run.solver)) {
     // The dense formulations of solvers/ ("dense" is the library's physical one).
-    const Formulation f = spec.method == "e-matrix" ? Formulation::EMatrix : Formulation::Physical;
+    const Formulation f =
+        run.solver == Method::DenseEMatrix ? Formulation::EMatrix : Formulation::Physical;
     m.system = assemble_system(row, table, f);
     m.report.path = f == Formulation::EMatrix ? "dense-e-matrix" : "dense-physical";
     m.report.reason = "solver.method '" + spec.method + "': one dense LU per frequency";
@@ -83,7 +85,7 @@ ResponseSolver::ResponseSolver(const BladeRow& row, const AeroTable& table, cons
     return;
   }
   const SolverPlan plan = choose_solver(row, SolveRequest::Sweep, 1, std::nullopt, spec.threads);
-  if (spec.forced == SolverChoice::Tuned || (!spec.forced && plan.solver == SolverChoice::Tuned)) {
+  if (forced == SolverChoice::Tuned || (!forced && plan.solver == SolverChoice::Tuned)) {
     m.build_tuned();
     std::vector<ComplexFrequency> f_list;
     for (const TunedMode& t : m.tuned->eigen()) f_list.push_back(t.frequency);
@@ -91,7 +93,7 @@ ResponseSolver::ResponseSolver(const BladeRow& row, const AeroTable& table, cons
     return;
   }
   const long long n = static_cast<long long>(row.size()) * dofs_per_blade(row.dof);
-  if (spec.forced == SolverChoice::Schur || (m.refine() && n <= kAllResonancesMaxUnknowns)) {
+  if (forced == SolverChoice::Schur || (m.refine() && n <= kAllResonancesMaxUnknowns)) {
     m.schur.emplace(row, table);
     std::vector<ComplexFrequency> f_list;
     const Eigen::VectorXcd gammas = m.schur->eigenvalues();
@@ -125,8 +127,8 @@ void ResponseSolver::prepare(long solves) {
   SolverPlan plan =
       choose_solver(m.row, SolveRequest::Sweep, frequencies, std::nullopt, spec.threads);
   m.report.mistuned = plan.mistuned;
-  if (spec.forced) {
-    plan.solver = *spec.forced;
+  if (const std::optional<SolverChoice> forced = forced_path(m.run.solver)) {
+    plan.solver = *forced;
     plan.reason = "forced by solver.method";
   }
   m.path = plan.solver;

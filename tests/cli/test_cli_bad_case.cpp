@@ -228,8 +228,8 @@ const BadCase kBadCases[] = {
      {kC + "15: solver.memory_limit_gib: must be > 0, got 0"}},
     {"UnknownSolverMethod",
      std::string(kBase) + "[solver]\nmethod = \"fast\"\n",
-     {kC + "15: solver.method: 'fast' is not one of: automatic, e-matrix, physical, auto, dense, "
-           "tuned, woodbury, krylov, schur, truncated"}},
+     {kC + "15: solver.method: 'fast' is not one of: automatic, dense-e-matrix, dense-physical, "
+           "tuned, woodbury, krylov, schur, truncated, auto, e-matrix, physical, dense"}},
     {"KrylovForFlutter",
      flutter_base("[solver]\nmethod = \"krylov\"\n"),
      {kC + "16: solver.method: 'krylov' serves [response] and [modes] only; [flutter] solves"}},
