@@ -43,3 +43,5 @@ bladerow_cli_test(test_cli_harden)
 # interrupted study equals an uninterrupted run (a few seconds).
 bladerow_cli_test(test_cli_statistics)
 bladerow_cli_test(test_cli_statistics_resume)
+# mpirun -n 2 of a study equals one process (skipped without MPI).
+bladerow_cli_test(test_cli_statistics_mpi)
