@@ -43,5 +43,12 @@ bladerow_cli_test(test_cli_harden)
 # interrupted study equals an uninterrupted run (a few seconds).
 bladerow_cli_test(test_cli_statistics)
 bladerow_cli_test(test_cli_statistics_resume)
+
+# Issue 13's property: random hostile field values of small rows through validate and run
+# (run never rejects what validate accepted; no crash, no non-finite number with exit 0), and
+# through aero (~20 s Release; fewer draws under the sanitizers).
+bladerow_cli_test(test_cli_property)
+# The structural admissible domain through the tool; devices and FIFOs as input files.
+bladerow_cli_test(test_cli_harden_domain)
 # mpirun -n 2 of a study equals one process (skipped without MPI).
 bladerow_cli_test(test_cli_statistics_mpi)
