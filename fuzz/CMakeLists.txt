@@ -26,13 +26,16 @@ set_target_properties(bladerow_prebuilt PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES ${root}/lib/include
   INTERFACE_LINK_LIBRARIES
     "Eigen3::Eigen;bladerow_dep::fftw3;bladerow_dep::klu;bladerow_dep::arpack;bladerow_dep::lapack;Threads::Threads")
+if(TARGET bladerow_dep::mpi)  # a library built with MPI (BLADEROW_WITH_MPI, the default if found)
+  set_property(TARGET bladerow_prebuilt APPEND PROPERTY INTERFACE_LINK_LIBRARIES bladerow_dep::mpi)
+endif()
 
 set(fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -gline-tables-only -O1)
 
 # The app sources the readers reach: the case reader and schema, the analyses' readers (each
 # analysis file also holds its run, which the static library and the run helpers resolve).
 set(apps ${root}/apps)
-file(GLOB app_sources ${apps}/*.cpp)
+file(GLOB app_sources CONFIGURE_DEPENDS ${apps}/*.cpp)
 list(FILTER app_sources EXCLUDE REGEX "/(main|commands|cmd_run|cmd_validate|cmd_plot)\\.cpp$")
 add_library(bladerow_fuzz_apps STATIC ${app_sources})
 target_include_directories(bladerow_fuzz_apps PUBLIC ${apps})
