@@ -46,7 +46,8 @@ std::string path_text(const StudySpec& spec) {
         "iteration";
   if (spec.flutter)
     p += std::string(p.empty() ? "" : "; ") +
-         "flutter speed: the façade's automatic flutter search on Whitehead's interpolant";
+         "flutter speed: the façade's flutter search in its critical mode (the flutter point "
+         "only: FlutterSearchMode::Critical, docs/flutter.md 3b) on Whitehead's interpolant";
   return p;
 }
 
