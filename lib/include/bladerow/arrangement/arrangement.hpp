@@ -46,7 +46,11 @@
 
 namespace bladerow {
 
-enum class ObjectiveKind { LeastStable, FlutterSpeed, Response };
+enum class ObjectiveKind {
+  LeastStable,   ///< the largest mu_bar over the term's k values
+  FlutterSpeed,  ///< 1 / V_F of the critical crossing over problem.k_range
+  Response       ///< the forced-response amplification over engine orders and a band
+};
 /// "least-stable", "flutter-speed", "response" (the case file's names).
 std::string ToString(ObjectiveKind kind);
 /// Inverse of ToString; std::invalid_argument listing the names.

@@ -47,7 +47,11 @@
 
 namespace bladerow {
 
-enum class PatternFamily { Alternating, KLevel, Sinusoidal };
+enum class PatternFamily {
+  Alternating,  ///< +A/2, -A/2 around the disk
+  KLevel,       ///< K equally spaced levels repeating
+  Sinusoidal    ///< one harmonic p of the blade index
+};
 /// "alternating", "k-level", "sinusoidal".
 std::string ToString(PatternFamily family);
 /// Inverse of ToString; std::invalid_argument otherwise.

@@ -33,7 +33,11 @@
 
 namespace bladerow {
 
-enum class Distribution { Normal, Uniform, TruncatedNormal };
+enum class Distribution {
+  Normal,          ///< w standard normal
+  Uniform,         ///< w uniform on [-sqrt 3, sqrt 3] (variance 1)
+  TruncatedNormal  ///< w standard normal conditioned on |w| <= truncation (variance < 1)
+};
 /// "normal", "uniform", "truncated-normal".
 std::string ToString(Distribution distribution);
 Distribution DistributionFromString(const std::string& name);
