@@ -3,10 +3,16 @@
 // same run. Rows: NASA Rotor 12 (tests/support/rotor12.hpp: mu 258.5, r_alpha 0.5774, a 0,
 // omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg), every blade "measured" (sigma = 1 % on
 // omega_alpha, normal, relative, counter-based draws), Whitehead's aerodynamics at k = 0.642.
-//  BM_EigenSwap/<N>/<mode>/<m>  one swap evaluation (mode 0 Candidates with m candidates,
-//                            1 AllRoots), N d = 2 N (coupled)
-//  BM_DenseResolve/<N>       the full re-solve it replaces: assemble H of the swapped row and
+//  BM_EigenSwap/<N>/<mode>/<m>/<mass>/<tol>  one swap evaluation (mode 0 Candidates with m
+//                            candidates, 1 AllRoots), N d = 2 N (coupled); mass 1: the blades
+//                            also scatter in mu (1 %), so dM != 0 and all 2d = 4 DOFs of the
+//                            two slots are active (mass 0: only omega_alpha differs, 2 active);
+//                            tol > 0: step_tolerance 10^-tol (0: the default); counter sweeps:
+//                            Aberth sweeps per evaluation
+//  BM_DenseResolve/<N>/<mass> the full re-solve it replaces: assemble H of the swapped row and
 //                            every eigenvalue by zgeev (statistics/row_spectrum.hpp)
+//  BM_DenseEigenOnly/<N>     zgeev alone on the swapped rows' H assembled beforehand (the
+//                            floor of any dense re-solve: the assembly's share of the above)
 //  BM_StateRebuild/<N>       the dense decomposition with vectors + LU of V (per accepted swap)
 //  BM_EigenSwapMany/<N>/<m>  10^5 swap evaluations (Candidates, m) in one iteration
 //  BM_Search/<method>/<evals> a whole least-stable search (0 greedy, 1 annealing)
@@ -17,6 +23,7 @@
 // complex matrix, takes minutes on a loaded 2-core machine).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -25,6 +32,7 @@
 #include "bladerow/arrangement/response_swap.hpp"
 #include "bladerow/bladerow.hpp"
 #include "bladerow/statistics/counter_random.hpp"
+#include "linalg/dense_eigen.hpp"
 #include "support/rotor12.hpp"
 
 namespace {
@@ -33,12 +41,16 @@ using namespace bladerow;
 
 constexpr double kK = 0.642;
 
-BladeRow measured_row(int n) {
+BladeRow measured_row(int n, bool mass) {
   BladeRow row = make_tuned_row(n, test::rotor12::blade(), DofModel::Coupled);
   const std::uint64_t s = sample_seed(15, 0);
   for (int i = 0; i < n; ++i) {
     row.blades[static_cast<std::size_t>(i)].omega_alpha *=
         1.0 + 0.01 * counter_normal({s, static_cast<std::uint64_t>(i), 0, 0});
+    if (mass) {
+      row.blades[static_cast<std::size_t>(i)].mu *=
+          1.0 + 0.01 * counter_normal({s, static_cast<std::uint64_t>(i), 1, 0});
+    }
   }
   return row;
 }
@@ -48,7 +60,8 @@ struct Fixture {
   AeroTable table;
   PhysicalAero aero;
   std::vector<std::pair<int, int>> swaps;
-  explicit Fixture(int n) : row(measured_row(n)) {
+  bool mass;
+  Fixture(int n, bool with_mass) : row(measured_row(n, with_mass)), mass(with_mass) {
     AeroSource source = AeroSource::whitehead(test::rotor12::geometry());
     table = source.table(n, 0.0, kK);
     aero = physical_aero(row, table, kK);
@@ -68,60 +81,104 @@ struct Fixture {
   }
 };
 
-const Fixture& fixture(int n) {
+const Fixture& fixture(int n, bool mass = false) {
   static std::vector<std::unique_ptr<Fixture>> cache;
   for (const auto& f : cache) {
-    if (f->row.size() == n) return *f;
+    if (f->row.size() == n && f->mass == mass) return *f;
   }
-  cache.push_back(std::make_unique<Fixture>(n));
+  cache.push_back(std::make_unique<Fixture>(n, mass));
   return *cache.back();
 }
 
-const EigenSwapState& state(int n) {
-  static std::vector<std::unique_ptr<EigenSwapState>> cache;
-  for (const auto& s : cache) {
-    if (s->row().size() == n) return *s;
+const EigenSwapState& state(int n, bool mass = false) {
+  static std::vector<std::pair<bool, std::unique_ptr<EigenSwapState>>> cache;
+  for (const auto& [m, s] : cache) {
+    if (s->row().size() == n && m == mass) return *s;
   }
-  const Fixture& f = fixture(n);
-  cache.push_back(std::make_unique<EigenSwapState>(f.row, f.table, f.aero));
-  return *cache.back();
+  const Fixture& f = fixture(n, mass);
+  cache.emplace_back(mass, std::make_unique<EigenSwapState>(f.row, f.table, f.aero));
+  return *cache.back().second;
 }
 
 void BM_EigenSwap(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
-  const Fixture& f = fixture(n);
-  const EigenSwapState& s = state(n);
+  const bool mass = st.range(3) == 1;
+  const Fixture& f = fixture(n, mass);
+  const EigenSwapState& s = state(n, mass);
   EigenSwapOptions o;
   o.all_roots = st.range(1) == 1;
   o.candidates = static_cast<int>(st.range(2));
+  if (st.range(4) > 0) o.step_tolerance = std::pow(10.0, -static_cast<double>(st.range(4)));
   std::size_t i = 0;
   double sum = 0.0;
+  double sweeps = 0.0;
   for (auto _ : st) {
     const auto& [a, b] = f.swaps[i++ % f.swaps.size()];
-    sum += s.evaluate_swap(a, b, o).mu_bar;
+    const EigenSwapResult r = s.evaluate_swap(a, b, o);
+    sum += r.mu_bar;
+    sweeps += r.iterations;
   }
+  st.counters["sweeps"] = benchmark::Counter(sweeps, benchmark::Counter::kAvgIterations);
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_EigenSwap)
-    ->Args({56, 0, 4})
-    ->Args({56, 0, 8})
-    ->Args({56, 1, 8})
+    ->Args({56, 0, 4, 0, 0})
+    ->Args({56, 0, 8, 0, 0})
+    ->Args({56, 1, 8, 0, 0})
+    ->Args({56, 0, 4, 1, 0})
+    ->Args({56, 1, 8, 1, 0})
+    ->Args({56, 0, 4, 0, 14})
+    ->Args({56, 0, 4, 0, 12})
+    ->Args({56, 0, 4, 0, 10})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EigenSwap)
-    ->Args({1024, 0, 4})
-    ->Args({1024, 0, 8})
+    ->Args({1024, 0, 4, 0, 0})
+    ->Args({1024, 0, 8, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 
 void BM_DenseResolve(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
-  const Fixture& f = fixture(n);
+  const Fixture& f = fixture(n, st.range(1) == 1);
   std::size_t i = 0;
   double sum = 0.0;
   for (auto _ : st) sum += dense_max_mu_bar(f.swapped(i++ % f.swaps.size()), f.table, f.aero);
   benchmark::DoNotOptimize(sum);
 }
-BENCHMARK(BM_DenseResolve)->Arg(56)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseResolve)->Args({56, 0})->Args({56, 1})->Unit(benchmark::kMillisecond);
+
+// H = K^{-1}(M + A_phys) of a row (fast/row_impedance.hpp), assembled outside the timing.
+Eigen::MatrixXcd dense_h(const BladeRow& row, const PhysicalAero& aero) {
+  const double omega0 = reference_frequency(row);
+  Eigen::MatrixXcd h = aero.A_phys;
+  const int d = dofs_per_blade(row.dof);
+  for (int s = 0; s < row.size(); ++s) {
+    const ImpedanceBlocks b =
+        impedance_blocks(row.blades[static_cast<std::size_t>(s)], omega0, row.dof);
+    h.block(s * d, s * d, d, d) += b.mass;
+    h.block(s * d, 0, d, h.cols()) =
+        b.stiffness.cwiseInverse().asDiagonal() * h.block(s * d, 0, d, h.cols());
+  }
+  return h;
+}
+
+void BM_DenseEigenOnly(benchmark::State& st) {
+  const Fixture& f = fixture(static_cast<int>(st.range(0)));
+  std::vector<Eigen::MatrixXcd> hs;
+  for (std::size_t i = 0; i < 16; ++i) hs.push_back(dense_h(f.swapped(i), f.aero));
+  std::size_t i = 0;
+  double sum = 0.0;
+  for (auto _ : st) {
+    const auto e = detail::dense_eigen(hs[i++ % hs.size()], detail::EigenvectorSides::None);
+    double best = -1e300;
+    for (Eigen::Index j = 0; j < e.values.size(); ++j) {
+      best = std::max(best, frequency_from_gamma(e.values(j)).mu_bar);
+    }
+    sum += best;
+  }
+  benchmark::DoNotOptimize(sum);
+}
+BENCHMARK(BM_DenseEigenOnly)->Arg(56)->Unit(benchmark::kMillisecond);
 
 void BM_StateRebuild(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));

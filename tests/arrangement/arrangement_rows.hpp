@@ -3,6 +3,7 @@
 // mu 258.5, r_alpha 0.5774, a 0, omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg) with
 // omega_alpha scattered by sigma (relative, normal) and mu by sigma_mu, drawn by the library's
 // counter-based generator (reproducible), and Whitehead's aerodynamics.
+#include <utility>
 #include <vector>
 
 #include "bladerow/bladerow.hpp"
@@ -32,6 +33,13 @@ inline Problem measured_problem(int n, DofModel dof, double sigma, double sigma_
                                 std::uint64_t seed, double zeta = 0.0) {
   return Problem(measured_row(n, dof, sigma, sigma_mu, seed, zeta),
                  AeroSource::whitehead(test::rotor12::geometry()));
+}
+
+/// `row` with the blades of slots a and b exchanged.
+inline BladeRow swapped(const BladeRow& row, int a, int b) {
+  BladeRow r = row;
+  std::swap(r.blades[static_cast<std::size_t>(a)], r.blades[static_cast<std::size_t>(b)]);
+  return r;
 }
 
 /// Is `order` a permutation of 0 .. n-1?

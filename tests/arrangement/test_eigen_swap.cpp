@@ -14,12 +14,7 @@ namespace bladerow {
 namespace {
 
 using arrangement_test::kFlutterK;
-
-BladeRow swapped(const BladeRow& row, int a, int b) {
-  BladeRow r = row;
-  std::swap(r.blades[static_cast<std::size_t>(a)], r.blades[static_cast<std::size_t>(b)]);
-  return r;
-}
+using arrangement_test::swapped;
 
 int argmax_mu(const Eigen::VectorXcd& gamma) {
   int best = 0;
@@ -112,6 +107,30 @@ TEST(EigenSwap, StateMatchesTheEMatrixPath) {
   all.all_roots = true;
   EXPECT_NEAR(state.evaluate_swap(2, 9, all).mu_bar,
               eigen_e_matrix(sw, table).least_stable().frequency.mu_bar, 1e-9);
+}
+
+// Two slots holding equal blades: no DOF of the swap is active (dM = dK = 0), the swapped row
+// is the current one, and both modes must return its dense value (certified for AllRoots).
+TEST(EigenSwap, SwapOfEqualBladesIsTheDenseValueOfTheRow) {
+  BladeRow row = arrangement_test::measured_row(16, DofModel::Coupled, 0.01, 0.01, 16);
+  row.blades[9] = row.blades[3];
+  Problem p(row, AeroSource::whitehead(test::rotor12::geometry()));
+  const AeroTable& table = p.aero.table(16, 0.0, kFlutterK);
+  const PhysicalAero aero = physical_aero(row, table, kFlutterK);
+  const EigenSwapState state(row, table, aero);
+  const double reference = dense_max_mu_bar(swapped(row, 3, 9), table, aero);
+  EigenSwapOptions all;
+  all.all_roots = true;
+  for (const EigenSwapOptions& o : {EigenSwapOptions{}, all}) {
+    const EigenSwapResult r = state.evaluate_swap(3, 9, o);
+    EXPECT_TRUE(r.converged);
+    EXPECT_EQ(r.certified, o.all_roots);
+    EXPECT_NEAR(r.mu_bar, reference, 1e-10);
+    EXPECT_NEAR(frequency_from_gamma(r.gamma).mu_bar, reference, 1e-10);
+  }
+  // A swap of the copy with a third blade moves it (all four DOFs active: mu differs too).
+  EXPECT_NEAR(state.evaluate_swap(3, 5, all).mu_bar,
+              dense_max_mu_bar(swapped(row, 3, 5), table, aero), 1e-8);
 }
 
 TEST(EigenSwap, RejectsBadSlotsAndMismatchedAero) {

@@ -13,12 +13,7 @@ namespace bladerow {
 namespace {
 
 using arrangement_test::kFlutterK;
-
-BladeRow swapped(const BladeRow& row, int a, int b) {
-  BladeRow r = row;
-  std::swap(r.blades[static_cast<std::size_t>(a)], r.blades[static_cast<std::size_t>(b)]);
-  return r;
-}
+using arrangement_test::swapped;
 
 std::vector<double> band(double lo, double hi, int points) {
   FrequencyBand b;

@@ -34,12 +34,17 @@ void check_slot(int slot, int n, const char* name) {
 
 }  // namespace
 
-// The per-swap data of the secular determinant (header: U, W^T, dM, dK of the two slots).
+// The per-swap data of the secular determinant (header: U, W^T, dM, dK), restricted to the
+// active DOFs of the two slots: those where dM or dK has a non-zero entry. dZ(gamma) is zero
+// outside them for every gamma, so P dZ P^T = P_a dZ_a P_a^T and
+// det(I_2d + dZ G) = det(I_r + dZ_a G_a), G_a = P_a^T Z^{-1} P_a (exact; r = 2 instead of 4
+// when the blades differ only in omega_alpha, r = 0 when they are identical).
 struct EigenSwapState::Swap {
-  Eigen::MatrixXcd u;   // 2d x n: rows of V at the two slots' DOFs
-  Eigen::MatrixXcd wt;  // 2d x n: column j is w_j (row j of V^{-1} K^{-1} P)
-  Small dm;             // 2d x 2d, block-diagonal: M' - M on the two slots
-  SmallVec dk;          // 2d: diag(K' - K)
+  int r = 0;           // active DOFs (<= 2d)
+  Eigen::MatrixXcd c;  // r^2 x n: column j is C_j = u_j w_j^T (C_j(p, q) at p r + q), u_j the
+                       // rows of V at the active DOFs, w_j^T row j of V^{-1} K^{-1} P_a
+  Small dm;            // r x r: M' - M on the active DOFs
+  SmallVec dk;         // r: diag(K' - K)
 };
 
 double dense_max_mu_bar(const BladeRow& row, const AeroTable& table, const PhysicalAero& aero) {
@@ -92,47 +97,69 @@ EigenSwapState::Swap EigenSwapState::prepare(int slot_a, int slot_b) const {
   check_slot(slot_a, n_, "slot_a");
   check_slot(slot_b, n_, "slot_b");
   if (slot_a == slot_b) throw std::invalid_argument("evaluate_swap: slot_a == slot_b");
-  Swap swap;
-  std::vector<Eigen::Index> idx;
-  for (int s : {slot_a, slot_b}) {
-    for (int j = 0; j < d_; ++j) idx.push_back(static_cast<Eigen::Index>(s) * d_ + j);
-  }
-  swap.u = v_(idx, Eigen::all);
-  swap.wt = w_(Eigen::all, idx).transpose();  // 2d x n: w_j as column j
   const auto& ba = blocks_[static_cast<std::size_t>(slot_a)];
   const auto& bb = blocks_[static_cast<std::size_t>(slot_b)];
   // Slot a receives blade B, slot b blade A: dZ_a = (M_B - M_A) - gamma (K_B - K_A) = -dZ_b.
-  swap.dm = Small::Zero(2 * d_, 2 * d_);
-  swap.dm.block(0, 0, d_, d_) = bb.mass - ba.mass;
-  swap.dm.block(d_, d_, d_, d_) = ba.mass - bb.mass;
-  swap.dk = SmallVec(2 * d_);
-  swap.dk.head(d_) = bb.stiffness - ba.stiffness;
-  swap.dk.tail(d_) = ba.stiffness - bb.stiffness;
+  const int full = 2 * d_;
+  Small dm = Small::Zero(full, full);
+  dm.block(0, 0, d_, d_) = bb.mass - ba.mass;
+  dm.block(d_, d_, d_, d_) = ba.mass - bb.mass;
+  SmallVec dk(full);
+  dk.head(d_) = bb.stiffness - ba.stiffness;
+  dk.tail(d_) = ba.stiffness - bb.stiffness;
+  std::vector<int> local;  // active positions within the 2d DOFs of the two slots
+  for (int i = 0; i < full; ++i) {
+    if (dk(i) != cd(0.0) || !dm.row(i).isZero(0.0) || !dm.col(i).isZero(0.0)) local.push_back(i);
+  }
+  Swap swap;
+  swap.r = static_cast<int>(local.size());
+  std::vector<Eigen::Index> idx;
+  for (int i : local) {
+    const int slot = i < d_ ? slot_a : slot_b;
+    idx.push_back(static_cast<Eigen::Index>(slot) * d_ + i % d_);
+  }
+  const Eigen::MatrixXcd u = v_(idx, Eigen::all);               // r x n
+  const Eigen::MatrixXcd wt = w_(Eigen::all, idx).transpose();  // r x n: w_j as column j
+  const Eigen::Index n = u.cols();
+  swap.c.resize(static_cast<Eigen::Index>(swap.r) * swap.r, n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (int p = 0; p < swap.r; ++p) {
+      for (int q = 0; q < swap.r; ++q) swap.c(p * swap.r + q, j) = u(p, j) * wt(q, j);
+    }
+  }
+  swap.dm = Small(swap.r, swap.r);
+  swap.dk = SmallVec(swap.r);
+  for (int p = 0; p < swap.r; ++p) {
+    swap.dk(p) = dk(local[static_cast<std::size_t>(p)]);
+    for (int q = 0; q < swap.r; ++q) {
+      swap.dm(p, q) = dm(local[static_cast<std::size_t>(p)], local[static_cast<std::size_t>(q)]);
+    }
+  }
   return swap;
 }
 
 namespace {
 
 // p'/p at z (header): -sum_j t_j + trace(S^{-1} S'), t_j = 1/(lambda_j - z), with
-// G = sum_j t_j u_j w_j^T and G' = sum_j t_j^2 u_j w_j^T accumulated in one pass over the
-// poles (u and wt hold u_j and w_j as contiguous columns, 2d <= 4 rows).
+// G = sum_j t_j C_j and G' = sum_j t_j^2 C_j accumulated in one pass over the poles, C_j =
+// u_j w_j^T (column j of c: C_j(p, q) at p R + q), R the active DOFs, fixed so that the
+// accumulators stay in registers and the R x R algebra is unrolled.
 template <int R>
-cd log_derivative_fixed(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& u,
-                        const Eigen::MatrixXcd& wt, const Small& dm, const SmallVec& dk, cd z) {
-  constexpr int r = R;  // 2d, fixed so that the accumulators stay in registers
+cd log_derivative_fixed(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& c, const Small& dm,
+                        const SmallVec& dk, cd z) {
+  constexpr int rr = R * R;
   const Eigen::Index n = lambda.size();
   // Real arithmetic (std::complex's multiplication and division check for NaN/inf and call
   // libgcc's __muldc3/__divdc3: the poles are finite and distinct from z here).
-  double g[4][4][2] = {};
-  double gp[4][4][2] = {};
+  double g[rr][2] = {};
+  double gp[rr][2] = {};
   double sum_re = 0.0;
   double sum_im = 0.0;
   const double zr = z.real();
   const double zi = z.imag();
   const double* lp = reinterpret_cast<const double*>(lambda.data());
-  const double* up = reinterpret_cast<const double*>(u.data());
-  const double* wp = reinterpret_cast<const double*>(wt.data());
-  for (Eigen::Index j = 0; j < n; ++j, lp += 2, up += 2 * r, wp += 2 * r) {
+  const double* cp = reinterpret_cast<const double*>(c.data());
+  for (Eigen::Index j = 0; j < n; ++j, lp += 2, cp += 2 * rr) {
     const double dr = lp[0] - zr;
     const double di = lp[1] - zi;
     const double inv = 1.0 / (dr * dr + di * di);
@@ -142,44 +169,70 @@ cd log_derivative_fixed(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& 
     const double t2i = 2.0 * tr * ti;
     sum_re += tr;
     sum_im += ti;
-    for (int p = 0; p < r; ++p) {
-      const double ur = up[2 * p];
-      const double ui = up[2 * p + 1];
-      const double ar = ur * tr - ui * ti;
-      const double ai = ur * ti + ui * tr;
-      const double br = ur * t2r - ui * t2i;
-      const double bi = ur * t2i + ui * t2r;
-      for (int q = 0; q < r; ++q) {
-        const double wr = wp[2 * q];
-        const double wi = wp[2 * q + 1];
-        g[p][q][0] += ar * wr - ai * wi;
-        g[p][q][1] += ar * wi + ai * wr;
-        gp[p][q][0] += br * wr - bi * wi;
-        gp[p][q][1] += br * wi + bi * wr;
-      }
+    for (int k = 0; k < rr; ++k) {
+      const double cr = cp[2 * k];
+      const double ci = cp[2 * k + 1];
+      g[k][0] += tr * cr - ti * ci;
+      g[k][1] += tr * ci + ti * cr;
+      gp[k][0] += t2r * cr - t2i * ci;
+      gp[k][1] += t2r * ci + t2i * cr;
     }
   }
-  const cd pole_sum(sum_re, sum_im);
-  Small gm(r, r);
-  Small gpm(r, r);
-  for (int p = 0; p < r; ++p) {
-    for (int q = 0; q < r; ++q) {
-      gm(p, q) = cd(g[p][q][0], g[p][q][1]);
-      gpm(p, q) = cd(gp[p][q][0], gp[p][q][1]);
+  using Fixed = Eigen::Matrix<cd, R, R>;
+  Fixed gm;
+  Fixed gpm;
+  Fixed dz;
+  for (int p = 0; p < R; ++p) {
+    for (int q = 0; q < R; ++q) {
+      gm(p, q) = cd(g[p * R + q][0], g[p * R + q][1]);
+      gpm(p, q) = cd(gp[p * R + q][0], gp[p * R + q][1]);
+      dz(p, q) = dm(p, q);
     }
+    dz(p, p) -= z * dk(p);
   }
-  Small dz = dm;
-  dz.diagonal() -= z * dk;
-  const Small s = Small::Identity(r, r) + dz * gm;
-  const Small sp = dz * gpm - dk.asDiagonal() * gm;
-  const Small x = Eigen::PartialPivLU<Small>(s).solve(sp);
-  return -pole_sum + x.trace();
+  const Fixed s = Fixed::Identity() + dz * gm;
+  Fixed sp = dz * gpm;
+  for (int p = 0; p < R; ++p) sp.row(p) -= dk(p) * gm.row(p);
+  const Fixed x = Eigen::PartialPivLU<Fixed>(s).solve(sp);
+  return -cd(sum_re, sum_im) + x.trace();
 }
 
-cd log_derivative(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& u,
-                  const Eigen::MatrixXcd& wt, const Small& dm, const SmallVec& dk, cd z) {
-  return u.rows() == 2 ? log_derivative_fixed<2>(lambda, u, wt, dm, dk, z)
-                       : log_derivative_fixed<4>(lambda, u, wt, dm, dk, z);
+// r is 2 or 4: slot b's active DOFs mirror slot a's (dZ_b = -dZ_a), d <= 2.
+cd log_derivative(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& c, int r, const Small& dm,
+                  const SmallVec& dk, cd z) {
+  if (r == 2) return log_derivative_fixed<2>(lambda, c, dm, dk, z);
+  if (r == 4) return log_derivative_fixed<4>(lambda, c, dm, dk, z);
+  throw std::logic_error("evaluate_swap: " + std::to_string(r) + " active DOFs (2 or 4 expected)");
+}
+
+// First-order starts z_j = lambda_j + w_j^T dZ(lambda_j) u_j = lambda_j + sum_pq dZ_pq C_j(q, p)
+// (header), never on a pole.
+Eigen::VectorXcd first_order_starts(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& c,
+                                    int r, const Small& dm, const SmallVec& dk) {
+  const Eigen::Index n = lambda.size();
+  Eigen::VectorXcd z(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    cd mass_part = 0.0;
+    cd stiff_part = 0.0;
+    for (int p = 0; p < r; ++p) {
+      for (int q = 0; q < r; ++q) mass_part += dm(p, q) * c(q * r + p, j);
+      stiff_part += dk(p) * c(p * r + p, j);
+    }
+    cd shift = mass_part - lambda(j) * stiff_part;
+    // Never start on a pole: |shift| < 1e-13 max(1, |lambda_j|) becomes 1e-10 max(1, |lambda_j|).
+    const double scale2 = std::max(1.0, std::norm(lambda(j)));
+    if (std::norm(shift) < 1e-26 * scale2) shift = 1e-10 * std::sqrt(scale2);
+    z(j) = lambda(j) + shift;
+  }
+  return z;
+}
+
+// mu_bar(gamma) of eq. (12) written out for ranking: i/sqrt(gamma) = mu_bar + i nu_bar gives
+// mu_bar = Im(sqrt(gamma)) / |gamma|, Im of the principal root with the sign of Im(gamma)
+// (equal to mu_of up to rounding; only the candidates' order uses it).
+double mu_rank(cd gamma, double abs_gamma) {
+  const double im_root = std::sqrt(std::max(0.0, 0.5 * (abs_gamma - gamma.real())));
+  return std::copysign(im_root, gamma.imag()) / abs_gamma;
 }
 
 // Candidates (header): the m largest first-order mu_bar, and the m largest optimistic ones,
@@ -195,8 +248,10 @@ std::vector<Eigen::Index> select_candidates(const Eigen::VectorXcd& lambda,
   std::vector<double> mu(static_cast<std::size_t>(n));
   std::vector<double> optimistic(static_cast<std::size_t>(n));
   for (Eigen::Index j = 0; j < n; ++j) {
-    mu[j] = mu_of(z(j));
-    optimistic[j] = mu[j] + 0.5 * std::abs(z(j) - lambda(j)) * std::pow(std::abs(z(j)), -1.5);
+    const double abs_z = std::sqrt(std::norm(z(j)));
+    mu[j] = mu_rank(z(j), abs_z);
+    optimistic[j] =
+        mu[j] + 0.5 * std::sqrt(std::norm(z(j) - lambda(j))) / (abs_z * std::sqrt(abs_z));
   }
   std::vector<Eigen::Index> picked;
   for (const std::vector<double>* key : {&mu, &optimistic}) {
@@ -221,16 +276,21 @@ EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
   const Swap swap = prepare(slot_a, slot_b);
   const Eigen::Index n = lambda_.size();
 
-  // First-order starts z_j = lambda_j + w_j^T dZ(lambda_j) u_j.
-  Eigen::VectorXcd z(n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    Small dz = swap.dm;
-    dz.diagonal() -= lambda_(j) * swap.dk;
-    cd shift = swap.wt.col(j).transpose() * (dz * swap.u.col(j));
-    const double scale = std::max(1.0, std::abs(lambda_(j)));
-    if (std::abs(shift) < 1e-13 * scale) shift = 1e-10 * scale;  // never start on a pole
-    z(j) = lambda_(j) + shift;
+  if (swap.r == 0) {
+    // The two blades are identical: the swapped row is the current one, its eigenvalues the
+    // current ones exactly (certified for AllRoots: nothing to iterate).
+    EigenSwapResult same;
+    Eigen::Index top = 0;
+    for (Eigen::Index j = 1; j < n; ++j) {
+      if (mu_of(lambda_(j)) > mu_of(lambda_(top))) top = j;
+    }
+    same.mu_bar = max_mu_bar_;
+    same.gamma = lambda_(top);
+    same.converged = true;
+    same.certified = options.all_roots;
+    return same;
   }
+  Eigen::VectorXcd z = first_order_starts(lambda_, swap.c, swap.r, swap.dm, swap.dk);
   std::vector<Eigen::Index> active = options.all_roots
                                          ? std::vector<Eigen::Index>(static_cast<std::size_t>(n))
                                          : select_candidates(lambda_, z, options.candidates);
@@ -245,7 +305,7 @@ EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
       if (done[c]) continue;
       const Eigen::Index i = active[c];
       const cd zi = z(i);
-      const cd newton = 1.0 / log_derivative(lambda_, swap.u, swap.wt, swap.dm, swap.dk, zi);
+      const cd newton = 1.0 / log_derivative(lambda_, swap.c, swap.r, swap.dm, swap.dk, zi);
       double rep_re = 0.0;
       double rep_im = 0.0;
       for (Eigen::Index l = 0; l < n; ++l) {
