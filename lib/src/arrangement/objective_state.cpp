@@ -7,6 +7,7 @@
 #include <string>
 
 #include "bladerow/analysis.hpp"
+#include "structure/mean_blade.hpp"
 
 namespace bladerow::detail {
 
@@ -18,28 +19,11 @@ std::string term_name(std::size_t i) {
   return "objective.terms[" + std::to_string(i) + "]";
 }
 
-// The field-wise mean of the measured blades: the tuned reference of the amplification.
-BladeProperties mean_blade(const BladeRow& row) {
-  BladeProperties m{0, 0, 0, 0, 0, 0, 0, 0};
-  for (const auto& b : row.blades) {
-    m.mu += b.mu;
-    m.r_alpha += b.r_alpha;
-    m.x_alpha += b.x_alpha;
-    m.a += b.a;
-    m.omega_h += b.omega_h;
-    m.omega_alpha += b.omega_alpha;
-    m.zeta_h += b.zeta_h;
-    m.zeta_alpha += b.zeta_alpha;
-  }
-  const double n = row.size();
-  m.mu /= n;
-  m.r_alpha /= n;
-  m.x_alpha /= n;
-  m.a = row.blades.front().a;  // a common axis (required)
-  m.omega_h /= n;
-  m.omega_alpha /= n;
-  m.zeta_h /= n;
-  m.zeta_alpha /= n;
+// The field-wise mean of the measured blades on their common axis (required; the mean of the
+// equal a_s could differ from them by rounding): the tuned reference of the amplification.
+BladeProperties mean_blade_on_axis(const BladeRow& row) {
+  BladeProperties m = mean_blade(row);
+  m.a = row.blades.front().a;
   return m;
 }
 
@@ -142,7 +126,7 @@ ArrangementValue dense_value(Problem& problem, const ArrangementObjective& objec
       const double k = t.k.front();
       const PhysicalAero aero = physical_aero(row, problem.aero.table(n, axis_of(row), k), k);
       const std::vector<double> ratios = t.band.ratios();
-      const BladeRow tuned = make_tuned_row(n, mean_blade(row), row.dof);
+      const BladeRow tuned = make_tuned_row(n, mean_blade_on_axis(row), row.dof);
       value.terms.push_back(max_ratio(dense_response_peaks(row, aero, t.engine_orders, ratios),
                                       dense_response_peaks(tuned, aero, t.engine_orders, ratios)));
     } else {
@@ -197,7 +181,7 @@ void ObjectiveState::build_terms() {
       term->tables.push_back(problem_->aero.table(n, axis_of(row_), k));
       term->aeros.push_back(physical_aero(row_, term->tables.back(), k));
       term->ratios = spec.band.ratios();
-      const BladeRow tuned = make_tuned_row(n, mean_blade(row_), row_.dof);
+      const BladeRow tuned = make_tuned_row(n, mean_blade_on_axis(row_), row_.dof);
       term->reference =
           dense_response_peaks(tuned, term->aeros.back(), spec.engine_orders, term->ratios);
       term->response = std::make_unique<ResponseSwapState>(row_, term->aeros.back(),

@@ -18,6 +18,7 @@
 #include "linalg/dense_eigen.hpp"
 #include "solvers/mode_builder.hpp"
 #include "solvers/model_blocks.hpp"
+#include "structure/mean_blade.hpp"
 
 namespace bladerow {
 
@@ -68,31 +69,6 @@ std::string LeastStableSummary::BriefReport() const {
 }
 
 namespace {
-
-BladeProperties mean_blade(const BladeRow& row) {
-  BladeProperties m{};
-  m.mu = m.r_alpha = m.x_alpha = m.a = m.omega_h = m.omega_alpha = m.zeta_h = m.zeta_alpha = 0.0;
-  for (const auto& b : row.blades) {
-    m.mu += b.mu;
-    m.r_alpha += b.r_alpha;
-    m.x_alpha += b.x_alpha;
-    m.a += b.a;
-    m.omega_h += b.omega_h;
-    m.omega_alpha += b.omega_alpha;
-    m.zeta_h += b.zeta_h;
-    m.zeta_alpha += b.zeta_alpha;
-  }
-  const double n = static_cast<double>(row.size());
-  m.mu /= n;
-  m.r_alpha /= n;
-  m.x_alpha /= n;
-  m.a /= n;
-  m.omega_h /= n;
-  m.omega_alpha /= n;
-  m.zeta_h /= n;
-  m.zeta_alpha /= n;
-  return m;
-}
 
 double norm2(const Eigen::MatrixXcd& a) {
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues()(0);
@@ -386,7 +362,7 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   }
 
   // Tuned spectrum of the mean blade: the shift and the Bauer-Fike discs.
-  BladeRow mean_row = make_tuned_row(row.size(), mean_blade(row), row.dof);
+  BladeRow mean_row = make_tuned_row(row.size(), detail::mean_blade(row), row.dof);
   mean_row.omega0 = model.omega0();
   const TunedSymbol tuned(mean_row, table);
   const std::vector<TunedMode> tuned_modes = tuned.eigen();  // least stable first
