@@ -176,6 +176,22 @@ struct Search {
     if (!ok) ++result.rejected_unbalance;
     return ok;
   }
+  // Free-slot pairs: the greedy stall default; 100 times that many draws in a row without a
+  // proposal end a search (equal blades everywhere, or the unbalance limit).
+  long long pairs() const {
+    const auto f = static_cast<long long>(setup.free.size());
+    return f * (f - 1) / 2;
+  }
+  // propose() until a proposal is drawn (true) or the budget is spent or 100 max(pairs, 1)
+  // draws in a row gave none (false).
+  bool next_proposal(Stream& rng, const detail::ObjectiveState& st, cd u, int& a, int& b,
+                     cd& u_new) {
+    const long long limit = 100 * std::max(pairs(), 1LL);
+    for (long long idle = 0; idle < limit && budget_left(); ++idle) {
+      if (propose(rng, st, u, a, b, u_new)) return true;
+    }
+    return false;
+  }
   // Evaluates the proposal a <-> b and accepts it when accept(delta cost, u) says so (always
   // while the state is infeasible), u one uniform draw per proposal. A swap value is exact or,
   // for Candidates, a lower bound of the exact one (its roots are exact eigenvalues), so a
@@ -203,9 +219,7 @@ struct Search {
 // orders; a descent ends after `stall` proposals in a row without improvement.
 void run_greedy(Search& search, std::vector<int> start) {
   const auto& o = search.options;
-  const long long pairs = static_cast<long long>(search.setup.free.size()) *
-                          (static_cast<long long>(search.setup.free.size()) - 1) / 2;
-  const long long stall = o.stall > 0 ? o.stall : std::max(pairs, 1LL);
+  const long long stall = o.stall > 0 ? o.stall : std::max(search.pairs(), 1LL);
   Stream rng(o.seed, 2);
   const int n = search.problem.row.size();
   for (int restart = 0; restart <= o.restarts && search.budget_left(); ++restart) {
@@ -219,15 +233,9 @@ void run_greedy(Search& search, std::vector<int> start) {
     cd u = unbalance_sum(search.setup, st.order());
     search.note(st, u, restart);
     long long fails = 0;
-    long long idle = 0;  // draws without a proposal (equal blades, unbalance)
-    while (search.budget_left() && fails < stall && idle < 100 * std::max(pairs, 1LL)) {
-      int a = 0, b = 0;
-      cd u_new;
-      if (!search.propose(rng, st, u, a, b, u_new)) {
-        ++idle;
-        continue;
-      }
-      idle = 0;
+    int a = 0, b = 0;
+    cd u_new;
+    while (fails < stall && search.next_proposal(rng, st, u, a, b, u_new)) {
       const double tol = 1e-14 * std::max(1.0, std::abs(st.value().cost));
       const bool took =
           search.step(st, rng, a, b, u, u_new, [&](double delta, double) { return delta < -tol; });
@@ -245,8 +253,6 @@ void run_annealing(Search& search, std::vector<int> start) {
   detail::ObjectiveState st(search.problem, search.objective, o, std::move(start));
   cd u = unbalance_sum(search.setup, st.order());
   search.note(st, u, 0);
-  const long long pairs = static_cast<long long>(search.setup.free.size()) *
-                          (static_cast<long long>(search.setup.free.size()) - 1) / 2;
   double t0 = o.initial_temperature;
   if (!(t0 > 0.0)) {
     double sum = 0.0;
@@ -262,15 +268,9 @@ void run_annealing(Search& search, std::vector<int> start) {
     }
     t0 = count > 0 && sum > 0.0 ? sum / count : 1e-12 * std::max(1.0, std::abs(st.value().cost));
   }
-  long long idle = 0;
-  while (search.budget_left() && idle < 100 * std::max(pairs, 1LL)) {
-    int a = 0, b = 0;
-    cd u_new;
-    if (!search.propose(rng, st, u, a, b, u_new)) {
-      ++idle;
-      continue;
-    }
-    idle = 0;
+  int a = 0, b = 0;
+  cd u_new;
+  while (search.next_proposal(rng, st, u, a, b, u_new)) {
     const double t = t0 * std::pow(o.final_temperature_ratio, search.used());
     search.step(st, rng, a, b, u, u_new, [&](double delta, double draw) {
       return delta <= 0.0 || draw < std::exp(-delta / t);
