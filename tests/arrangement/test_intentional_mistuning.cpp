@@ -50,6 +50,21 @@ double dense_mu_bar(double delta) {
   return eigen_e_matrix(row, test::rotor12::aero().table(0.642)).least_stable().frequency.mu_bar;
 }
 
+/// The least-stable target at fig. 4's k = 0.642 (stable: every mu_bar < 0).
+DesignTarget stable_at_k0642() {
+  DesignTarget t;
+  t.k = {0.642};
+  return t;
+}
+
+DesignOptions design_options(double amplitude_max, int scan_points, double tolerance) {
+  DesignOptions o;
+  o.amplitude_max = amplitude_max;
+  o.scan_points = scan_points;
+  o.tolerance = tolerance;
+  return o;
+}
+
 TEST(IntentionalMistuning, PatternConventions) {
   const int n = 8;
   MistuningPattern k2;
@@ -83,12 +98,8 @@ TEST(IntentionalMistuning, PatternConventions) {
 // (stable) rows.
 TEST(IntentionalMistuning, Fig4AlternatingThresholdAtK0642) {
   AeroSource aero = AeroSource::whitehead(test::rotor12::geometry());
-  DesignTarget t;
-  t.k = {0.642};
-  DesignOptions o;
-  o.amplitude_max = 0.05;
-  o.scan_points = 10;
-  o.tolerance = 1e-7;
+  const DesignTarget t = stable_at_k0642();
+  const DesignOptions o = design_options(0.05, 10, 1e-7);
   const ThresholdResult r = find_threshold_amplitude(test::rotor12::row(DofModel::TorsionOnly),
                                                      aero, MistuningPattern{}, t, o);
   ASSERT_EQ(r.status, Status::Converged) << r.message;
@@ -124,10 +135,7 @@ TEST(IntentionalMistuning, Fig6LevelForTheOnePercentFlutterSpeed) {
   t.objective = DesignObjective::FlutterSpeed;
   t.speed = v_1;
   t.range = {0.2, 1.5, 30, KSpacing::Logarithmic};
-  DesignOptions o;
-  o.amplitude_max = 0.04;
-  o.scan_points = 8;
-  o.tolerance = 1e-8;
+  DesignOptions o = design_options(0.04, 8, 1e-8);
   o.certify = false;  // two dense E-matrix flutter searches: the curve is the reference here
   const ThresholdResult r = find_threshold_amplitude(test::rotor12::row(DofModel::TorsionOnly),
                                                      aero, MistuningPattern{}, t, o);
@@ -141,12 +149,8 @@ TEST(IntentionalMistuning, Fig6LevelForTheOnePercentFlutterSpeed) {
 TEST(IntentionalMistuning, BestPatternIsTheLargestMargin) {
   const BladeRow tuned = make_tuned_row(14, test::rotor12::blade(), DofModel::TorsionOnly);
   AeroSource aero = AeroSource::whitehead(test::rotor12::geometry());
-  DesignTarget t;
-  t.k = {0.642};
-  DesignOptions o;
-  o.amplitude_max = 0.02;
-  o.scan_points = 4;
-  o.tolerance = 1e-5;
+  const DesignTarget t = stable_at_k0642();
+  const DesignOptions o = design_options(0.02, 4, 1e-5);
   const auto candidates =
       standard_patterns(14, 4, BladeField::OmegaAlpha, MistuningScale::Relative);
   const BestPatternResult r = best_pattern(tuned, aero, candidates, t, o);
