@@ -24,6 +24,13 @@ double mu_of(cd gamma) {
   return frequency_from_gamma(gamma).mu_bar;
 }
 
+// |x| as sqrt(re^2 + im^2), std::abs (hypot, several times slower) only where the squares
+// overflow or are not finite; differs from std::abs by rounding only.
+double magnitude(cd x) {
+  const double n = std::norm(x);
+  return std::isfinite(n) ? std::sqrt(n) : std::abs(x);
+}
+
 void check_slot(int slot, int n, const char* name) {
   if (slot < 0 || slot >= n) {
     throw std::invalid_argument(std::string("evaluate_swap: ") + name + " = " +
@@ -319,13 +326,13 @@ EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
       const cd repulsion(rep_re, rep_im);
       // Safeguard: a step beyond a quarter of |z| (the repulsion's denominator near zero, or
       // z on a pole) falls back to Newton's, then is clipped; a root never leaves the finite.
-      const double scale = std::max(1.0, std::abs(zi));
+      const double scale = std::max(1.0, magnitude(zi));
       cd step = newton / (1.0 - newton * repulsion);
-      if (!std::isfinite(std::abs(step)) || std::abs(step) > 0.25 * scale) step = newton;
-      if (!std::isfinite(std::abs(step))) step = 1e-8 * scale;
-      if (std::abs(step) > 0.25 * scale) step *= 0.25 * scale / std::abs(step);
+      if (!std::isfinite(magnitude(step)) || magnitude(step) > 0.25 * scale) step = newton;
+      if (!std::isfinite(magnitude(step))) step = 1e-8 * scale;
+      if (magnitude(step) > 0.25 * scale) step *= 0.25 * scale / magnitude(step);
       z(i) = zi - step;
-      if (std::abs(step) <= options.step_tolerance * std::max(1.0, std::abs(zi))) {
+      if (magnitude(step) <= options.step_tolerance * scale) {
         done[c] = 1;
         --remaining;
       }
