@@ -14,20 +14,11 @@ struct Mode {
 };
 
 Mode mode(const LatticeCase& c, long m) {
-  const double cs = std::cos(c.stagger), sn = std::sin(c.stagger), M = c.mach, k = c.k;
-  const double A = 1.0 - M * M * cs * cs;
-  const double sig = (c.beta + 2.0 * M_PI * m) / c.s, om = k + sig * sn;
-  const double D = M * M * om * om - A * sig * sig;
-  cdouble gd, gu;
-  if (D < 0.0) {
-    const double r = std::sqrt(-D);
-    gd = cdouble(M * M * om * cs, r) / A;
-    gu = cdouble(M * M * om * cs, -r) / A;
-  } else {
-    const double r = std::sqrt(D), sg = om > 0.0 ? 1.0 : -1.0;
-    gd = (M * M * om * cs - sg * r) / A;
-    gu = (M * M * om * cs + sg * r) / A;
-  }
+  const double cs = std::cos(c.stagger), sn = std::sin(c.stagger), k = c.k;
+  const double sig = (c.beta + 2.0 * M_PI * m) / c.s;
+  const AxialRoots roots = axial_roots(c.stagger, k, c.mach, sig);
+  const cdouble gd = roots.down, gu = roots.up;
+  const double A = roots.A;
   auto amp = [&](cdouble g) {
     const cdouble v = sig * cs - g * sn;
     return cdouble(0.0, 1.0 / c.s) * v * v / (A * (gd - gu));
@@ -117,6 +108,24 @@ detail::CanonicalForces lattice_level(const LatticeCase& c, int n, cdouble W) {
 }
 
 }  // namespace
+
+AxialRoots axial_roots(double stagger, double k, double mach, double sigma) {
+  const double cs = std::cos(stagger), M2 = mach * mach;
+  AxialRoots out;
+  out.A = 1.0 - M2 * cs * cs;
+  const double om = k + sigma * std::sin(stagger);
+  const double D = M2 * om * om - out.A * sigma * sigma;
+  if (D < 0.0) {
+    const double r = std::sqrt(-D);
+    out.down = cdouble(M2 * om * cs, r) / out.A;
+    out.up = cdouble(M2 * om * cs, -r) / out.A;
+  } else {
+    const double r = std::sqrt(D), sg = om > 0.0 ? 1.0 : -1.0;
+    out.down = (M2 * om * cs - sg * r) / out.A;
+    out.up = (M2 * om * cs + sg * r) / out.A;
+  }
+  return out;
+}
 
 detail::CanonicalForces lattice_forces(const LatticeCase& c, int n0, int levels, double* err) {
   const cdouble W = wake_sum(c);

@@ -30,6 +30,16 @@
 
 namespace bladerow::test {
 
+/// The two axial wavenumbers of the physical mode sigma of the convected wave equation above,
+/// chosen by causality (k -> k - i eps): `down` decays or travels downstream of the cascade
+/// line, `up` upstream; A = 1 - M^2 cos^2 xi. Shared by the lattice and the kernel test
+/// (tests/aero/test_subsonic_cascade.cpp).
+struct AxialRoots {
+  std::complex<double> down, up;
+  double A = 1.0;
+};
+AxialRoots axial_roots(double stagger, double k, double mach, double sigma);
+
 struct LatticeCase {
   double s = 2.0;  ///< gap, semichords
   double stagger = 0.0;

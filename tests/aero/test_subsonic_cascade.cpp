@@ -12,6 +12,7 @@
 #include "bladerow/aero/subsonic_cascade.hpp"
 #include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "subsonic_lattice.hpp"
 
 namespace bladerow {
 namespace {
@@ -117,25 +118,15 @@ TEST(SubsonicCascade, ConvergesInPressureModes) {
 // gamma = (M^2 Omega cos xi -+ ...)/A, and the amplitude (i/s)(sigma cos xi - gamma sin xi)^2 /
 // (A (gamma_d - gamma_u)). Independent of the transformation the library uses.
 cdouble physical_gradient(double s, double xi, double k, double M, double beta, double x) {
-  const double c = std::cos(xi), sn = std::sin(xi), A = 1.0 - M * M * c * c;
+  const double c = std::cos(xi), sn = std::sin(xi);
   cdouble sum = 0.0;
   const long modes = static_cast<long>(60.0 * s / (std::abs(x) * c * 2.0 * M_PI * 0.3)) + 50;
   for (long m = -modes; m <= modes; ++m) {
-    const double sig = (beta + 2.0 * M_PI * m) / s, om = k + sig * sn;
-    const double D = M * M * om * om - A * sig * sig;
-    cdouble gd, gu;
-    if (D < 0.0) {
-      const double r = std::sqrt(-D);
-      gd = cdouble(M * M * om * c, r) / A;
-      gu = cdouble(M * M * om * c, -r) / A;
-    } else {
-      const double r = std::sqrt(D), sg = om > 0.0 ? 1.0 : -1.0;
-      gd = (M * M * om * c - sg * r) / A;
-      gu = (M * M * om * c + sg * r) / A;
-    }
-    const cdouble g = x > 0.0 ? gd : gu;
+    const double sig = (beta + 2.0 * M_PI * m) / s;
+    const test::AxialRoots roots = test::axial_roots(xi, k, M, sig);
+    const cdouble g = x > 0.0 ? roots.down : roots.up;
     const cdouble v = sig * c - g * sn;
-    sum += cdouble(0.0, 1.0 / s) * v * v / (A * (gd - gu)) *
+    sum += cdouble(0.0, 1.0 / s) * v * v / (roots.A * (roots.down - roots.up)) *
            std::exp(cdouble(0.0, 1.0) * (sig * sn + g * c) * x);
   }
   return sum;

@@ -75,3 +75,52 @@ ChebSeries ChebSeries::integral(double t0) const {
 }
 
 }  // namespace bladerow::detail
+
+namespace bladerow::detail {
+
+std::vector<double> PanelSeries::nodes(int panels, int n, double L) {
+  if (panels < 1 || panels % 2 == 0) throw std::invalid_argument("PanelSeries: odd panels");
+  const double h = L / panels;
+  const std::vector<double> local = ChebSeries::nodes(n, h);
+  std::vector<double> t;
+  t.reserve(static_cast<std::size_t>(panels) * n);
+  for (int p = 0; p < panels; ++p) {
+    const double centre = -L + h * (2 * p + 1);
+    for (double u : local) t.push_back(centre + u);
+  }
+  return t;
+}
+
+PanelSeries::PanelSeries(const std::vector<cdouble>& values, int panels, double L)
+    : L_(L), h_(L / panels) {
+  if (panels < 1 || values.size() % panels != 0) {
+    throw std::invalid_argument("PanelSeries: values must be panels x n");
+  }
+  const std::size_t n = values.size() / panels;
+  for (int p = 0; p < panels; ++p) {
+    const std::vector<cdouble> v(values.begin() + p * n, values.begin() + (p + 1) * n);
+    series_.emplace_back(v, h_);
+  }
+  offset_.assign(panels, cdouble(0.0));
+}
+
+cdouble PanelSeries::operator()(double t) const {
+  const int P = static_cast<int>(series_.size());
+  const int p = std::clamp(static_cast<int>(std::floor((t + L_) / (2.0 * h_))), 0, P - 1);
+  return series_[p](t + L_ - h_ * (2 * p + 1)) + offset_[p];
+}
+
+PanelSeries PanelSeries::integral() const {
+  PanelSeries out;
+  out.L_ = L_;
+  out.h_ = h_;
+  cdouble carry(0.0);
+  for (std::size_t p = 0; p < series_.size(); ++p) {
+    out.series_.push_back(series_[p].integral(-h_));  // vanishes at the panel's left end
+    out.offset_.push_back(carry);
+    carry += out.series_.back()(h_);
+  }
+  return out;
+}
+
+}  // namespace bladerow::detail

@@ -30,3 +30,32 @@ class ChebSeries {
 };
 
 }  // namespace bladerow::detail
+
+namespace bladerow::detail {
+
+/// A piecewise Chebyshev series on [-L, L]: `panels` equal panels (odd, so that t = 0 is the
+/// middle of the central panel and never a node), each with its own n-point series (n even).
+/// For the other blades' kernel of the subsonic cascade (subsonic_system.cpp), whose nearest
+/// singularities lie a distance Y off the real axis: one series on [-2, 2] needs ~36/ln(rho)
+/// terms (rho the Bernstein parameter of the whole interval, close to 1 for small Y), a panel of
+/// half-width h ~ Y/2 about 25, so evaluating it at the M^2 node pairs costs ~8x less.
+class PanelSeries {
+ public:
+  PanelSeries() = default;
+  /// The nodes, panel after panel (panel p on [-L + 2 h p, -L + 2 h (p + 1)], h = L / panels).
+  static std::vector<double> nodes(int panels, int n, double L);
+  /// Interpolant of the values at nodes(panels, n, L).
+  PanelSeries(const std::vector<std::complex<double>>& values, int panels, double L);
+
+  std::complex<double> operator()(double t) const;
+  /// The continuous antiderivative that vanishes at t = -L.
+  PanelSeries integral() const;
+  int panels() const { return static_cast<int>(series_.size()); }
+
+ private:
+  std::vector<ChebSeries> series_;            // each on [-h, h] in the panel's local coordinate
+  std::vector<std::complex<double>> offset_;  // added to panel p's series (integral())
+  double L_ = 1.0, h_ = 1.0;
+};
+
+}  // namespace bladerow::detail

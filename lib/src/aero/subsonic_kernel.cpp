@@ -16,6 +16,15 @@ constexpr double kEulerGamma = 0.57721566490153286061;
 constexpr double kDecay = 40.0;  // modes kept until e^{-|sigma| |t| cos xi''} < e^{-40}
 constexpr long kMaxModes = 400000;
 
+// e^x - 1: the far modes' argument delta z is mostly tiny; there the Taylor polynomial of
+// degree 8 (relative error below x^8/9! < 2e-18 for |x| < 0.03), else std::expm1.
+double expm1_fast(double x) {
+  if (std::abs(x) >= 0.03) return std::expm1(x);
+  constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
+                   c7 = 1.0 / 5040, c8 = 1.0 / 40320;
+  return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+}
+
 // Gamma = sqrt(sigma^2 - kappa^2), Re >= 0; i sqrt(kappa^2 - sigma^2) on the cut-on side.
 cdouble helmholtz_gamma(double sigma, double kappa) {
   const double as = std::abs(sigma);
@@ -162,7 +171,7 @@ IsolatedDifference isolated_difference(const SubsonicFrame& frame) {
 }
 
 RowDifference::RowDifference(const SubsonicFrame& frame, double beta_transformed)
-    : f_(frame), beta_(beta_transformed) {
+    : f_(frame), beta_(beta_transformed), c_(std::cos(frame.xi2)), n_(std::sin(frame.xi2)) {
   resonance_ = std::numeric_limits<double>::infinity();
   if (f_.kappa > 0.0) {
     long lo, hi;
@@ -176,13 +185,12 @@ RowDifference::RowDifference(const SubsonicFrame& frame, double beta_transformed
 
 cdouble RowDifference::operator()(double t) const {
   if (f_.kappa == 0.0) return 0.0;
-  const double c = std::cos(f_.xi2), n = std::sin(f_.xi2);
+  const double c = c_, n = n_;
   const double sigma_max = std::max(f_.kappa * 1.5 + kTwoPi / f_.s2, kDecay / (std::abs(t) * c));
   long lo, hi;
   mode_range(beta_, f_.s2, sigma_max, lo, hi);
   // Modes with |sigma| <= 2 kappa directly; beyond, mode_difference's stable form with the
-  // factor E = e^{i sigma t n'' - |sigma| z} by recurrence in m (one sqrt and one expm1 per mode).
-  const double z = std::abs(t) * c, st = t > 0.0 ? 1.0 : -1.0, k2 = f_.kappa * f_.kappa;
+  // factor E = e^{i sigma t n'' - |sigma| z} by recurrence in m (far_modes).
   const long m_up = static_cast<long>(std::floor((2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) + 1;
   const long m_dn = static_cast<long>(std::ceil((-2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) - 1;
   cdouble sum(0.0);
@@ -191,24 +199,44 @@ cdouble RowDifference::operator()(double t) const {
   }
   auto far = [&](long m0, long m1, long step) {
     if ((m1 - m0) * step < 0) return;
-    const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, sg = step > 0 ? 1.0 : -1.0;
-    cdouble E = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
-    const cdouble ratio = std::exp(cdouble(-kTwoPi / f_.s2 * z, sg * kTwoPi / f_.s2 * t * n));
-    for (long m = m0;; m += step) {
-      const double sigma = (beta_ + kTwoPi * m) / f_.s2, as = std::abs(sigma);
-      const double g = std::sqrt((as - f_.kappa) * (as + f_.kappa)), delta = k2 / (as + g);
-      const double dN = -delta * (sigma * sigma * c * c / (g * as) + n * n);
-      const cdouble v(st * as * n, sigma * c);  // i sigma c + |sigma| st n
-      const cdouble NL = v * v / as;
-      const double em1 = std::expm1(delta * z);
-      sum += E * ((1.0 + em1) * dN + NL * em1);
-      if (m == m1) break;
-      E *= ratio;
-    }
+    sum += far_modes(m0, (m1 - m0) * step + 1, step, t);
   };
   far(std::max(lo, m_up), hi, 1);
   far(std::min(hi, m_dn), lo, -1);
   return -f_.B / (2.0 * f_.s2) * sum;
+}
+
+// count far modes m0, m0 + step, ... (all on one side: sgn sigma = sgn step, |sigma| > 2 kappa)
+// at the chord point t, in real arithmetic. With delta = kappa^2/(|sigma| + g), g = Gamma:
+// the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta (c^2 |sigma|/g +
+// n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the constant
+// omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
+// recurrence in m (two interleaved chains, E_{m + 2 step} = E_m r^2).
+cdouble RowDifference::far_modes(long m0, long count, long step, double t) const {
+  const double c = c_, n = n_, z = std::abs(t) * c;
+  const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0, k2 = f_.kappa * f_.kappa;
+  const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c, c2 = c * c, n2 = n * n;
+  const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, ds = kTwoPi / f_.s2;
+  const cdouble E0 = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
+  const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n)), r2 = r * r;
+  double e[2][2] = {{E0.real(), E0.imag()}, {(E0 * r).real(), (E0 * r).imag()}};
+  double acc[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
+  for (long i = 0; i < count; ++i) {
+    const int lane = static_cast<int>(i & 1);
+    const double sigma = (beta_ + kTwoPi * (m0 + i * step)) / f_.s2, as = std::abs(sigma);
+    const double g = std::sqrt((as - f_.kappa) * (as + f_.kappa)), ag = as + g;
+    const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
+    const double dN = -delta * (c2 * as * ag * inv + n2);
+    const double em1 = expm1_fast(delta * z);
+    const double xr = (1.0 + em1) * dN + as * wr * em1, xi = as * wi * em1;
+    double* E = e[lane];
+    acc[lane][0] += E[0] * xr - E[1] * xi;
+    acc[lane][1] += E[0] * xi + E[1] * xr;
+    const double er = E[0] * r2.real() - E[1] * r2.imag();
+    E[1] = E[0] * r2.imag() + E[1] * r2.real();
+    E[0] = er;
+  }
+  return {acc[0][0] + acc[1][0], acc[0][1] + acc[1][1]};
 }
 
 cdouble RowDifference::upstream_tail() const {

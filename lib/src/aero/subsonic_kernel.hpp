@@ -71,8 +71,10 @@ class RowDifference {
   double resonance_distance() const { return resonance_; }
 
  private:
+  std::complex<double> far_modes(long m0, long count, long step, double t) const;
   SubsonicFrame f_;
-  double beta_, resonance_ = 1.0;
+  double beta_, c_, n_;  // beta', cos(xi''), sin(xi'')
+  double resonance_ = 1.0;
 };
 
 /// Bernstein-ellipse parameter of the point X + iY for the interval [-L, L].

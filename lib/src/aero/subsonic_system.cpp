@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "aero/cascade_pressure.hpp"
@@ -89,6 +90,37 @@ const IsolatedMatrices& isolated_matrices(const SubsonicFrame& f, const Isolated
   return m;
 }
 
+// The beta-independent part of the other blades' kernel samples: the nodes of the layout,
+// blade 0's own term B (a ln|t| + e) and e^{i khat t} there; per thread, the last frame.
+struct KernelNodes {
+  double k = -1.0, mach = -1.0, s = 0.0, stagger = 0.0;
+  PanelLayout layout;
+  std::vector<double> t;
+  std::vector<cdouble> iso, phase;
+};
+
+const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
+  thread_local KernelNodes m;
+  if (m.k == f.k && m.mach == f.mach && m.s == f.s && m.stagger == f.stagger) return m;
+  m.layout = other_blades_layout(f);
+  m.t = PanelSeries::nodes(m.layout.panels, m.layout.nodes, 2.0);
+  const std::size_t n = m.t.size();
+  m.iso.resize(n);
+  m.phase.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    double a;
+    cdouble e;
+    isolated_split(f.kappa, std::abs(m.t[j]), a, e);
+    m.iso[j] = f.B * (a * std::log(std::abs(m.t[j])) + e);
+    m.phase[j] = std::exp(cdouble(0.0, f.khat * m.t[j]));
+  }
+  m.k = f.k;
+  m.mach = f.mach;
+  m.s = f.s;
+  m.stagger = f.stagger;
+  return m;
+}
+
 // The Helmholtz - Laplace correction (R + e^{i khat} 1 v^T) / B of the system matrix.
 Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& iso,
                             double beta_transformed, const CollocationGrid& grid) {
@@ -96,21 +128,16 @@ Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& is
   const double B = f.B, w = M_PI / M, L = 2.0;
   const RowDifference row(f, beta_transformed);
   // The other blades' kernel r_oth = r_row - B (a ln|t| + e) on [-2, 2], its antiderivative,
-  // and the antiderivative of e^{i khat t} r_oth (trailing coefficients below 1e-16 dropped).
-  const int n = other_blades_nodes(f);
-  const std::vector<double> t = ChebSeries::nodes(n, L);
+  // and the antiderivative of e^{i khat t} r_oth, as piecewise series (other_blades_layout).
+  const KernelNodes& kn = kernel_nodes(f);
+  const int n = static_cast<int>(kn.t.size());
   std::vector<cdouble> vals(n), gvals(n);
   for (int j = 0; j < n; ++j) {
-    double a;
-    cdouble e;
-    isolated_split(f.kappa, std::abs(t[j]), a, e);
-    vals[j] = row(t[j]) - B * (a * std::log(std::abs(t[j])) + e);
-    gvals[j] = std::exp(cdouble(0.0, f.khat * t[j])) * vals[j];
+    vals[j] = row(kn.t[j]) - kn.iso[j];
+    gvals[j] = kn.phase[j] * vals[j];
   }
-  ChebSeries rho_oth = ChebSeries(vals, L).integral(0.0);
-  ChebSeries G_oth = ChebSeries(gvals, L).integral(0.0);
-  rho_oth.chop(1e-16);
-  G_oth.chop(1e-16);
+  const PanelSeries rho_oth = PanelSeries(vals, kn.layout.panels, L).integral();
+  const PanelSeries G_oth = PanelSeries(gvals, kn.layout.panels, L).integral();
   const cdouble psi2 = row.upstream_tail();
   const cdouble psi_const =
       psi2 - iso.Atil(-2.0) * std::log(2.0) + iso.Calli(-2.0) - iso.Giso(-2.0) - G_oth(-2.0);
@@ -144,12 +171,30 @@ Eigen::VectorXd log_weights(int M, double theta_t) {
   return w;
 }
 
-int other_blades_nodes(const SubsonicFrame& f) {
-  const double rho =
-      bernstein_rho(f.s * std::sin(std::abs(f.stagger)), f.B * f.s * std::cos(f.stagger), 2.0);
-  const double n = 36.0 / std::log(rho) + 5.0 * (f.kappa + f.khat) + 32.0;
-  int out = static_cast<int>(std::ceil(std::min(n, 1024.0)));
-  return out + out % 2;
+PanelLayout other_blades_layout(const SubsonicFrame& f) {
+  // Panels of half-width h <= 0.8 Y, Y = B s cos(xi) the neighbours' distance from the chord
+  // line; per panel 32 / ln(rho) + 2.5 (kappa + khat) h + 8 nodes, rho the smallest Bernstein
+  // parameter of the singularities X_n +- i Y_n (blades n = +-1 .. +-8) over the panels, so the
+  // truncation error of each panel's series is below ~e^{-32} ~ 1e-14 of the kernel's size.
+  const double L = 2.0, X = f.s * std::sin(std::abs(f.stagger)),
+               Y = f.B * f.s * std::cos(f.stagger);
+  int panels = static_cast<int>(std::ceil(L / (0.8 * Y)));
+  panels = std::clamp(panels + (panels + 1) % 2, 1, 41);
+  const double h = L / panels;
+  double rho = std::numeric_limits<double>::infinity();
+  for (int p = 0; p < panels; ++p) {
+    const double centre = -L + h * (2 * p + 1);
+    for (int m = 1; m <= 8; ++m) {
+      rho = std::min(rho, bernstein_rho(m * X - centre, m * Y, h));
+      rho = std::min(rho, bernstein_rho(-m * X - centre, m * Y, h));
+    }
+  }
+  const double n = 32.0 / std::log(rho) + 2.5 * (f.kappa + f.khat) * h + 8.0;
+  PanelLayout out;
+  out.panels = panels;
+  out.nodes = static_cast<int>(std::ceil(std::min(n, 512.0)));
+  out.nodes += out.nodes % 2;
+  return out;
 }
 
 CanonicalForces subsonic_forces(const SubsonicFrame& f, const IsolatedDifference& iso,

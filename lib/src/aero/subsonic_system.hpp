@@ -31,7 +31,11 @@ Eigen::VectorXd log_weights(int M, double theta_t);
 CanonicalForces subsonic_forces(const SubsonicFrame& frame, const IsolatedDifference& iso,
                                 double beta_transformed, int terms);
 
-/// Number of Chebyshev nodes for the other blades' smooth kernel on [-2, 2].
-int other_blades_nodes(const SubsonicFrame& frame);
+/// The piecewise Chebyshev layout (PanelSeries) of the other blades' smooth kernel on [-2, 2].
+struct PanelLayout {
+  int panels = 1;  ///< odd
+  int nodes = 2;   ///< per panel, even
+};
+PanelLayout other_blades_layout(const SubsonicFrame& frame);
 
 }  // namespace bladerow::detail
