@@ -32,13 +32,14 @@ const std::vector<std::string> kSummaryColumns = {"pattern",
                                                   "dense_margin_lower",
                                                   "dense_margin_upper",
                                                   "solves"};
+const std::vector<std::string> kTables = {"design_history.csv", "design_summary.csv",
+                                          "design_patterns.csv", "design_blades.csv"};
 const std::vector<std::string> kPatternColumns = {"pattern",  "family",    "levels",
                                                   "harmonic", "phase_deg", "margin"};
 
 bool present(const RunSpec& run) {
   return run.design.has_value();
 }
-
 void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
   read_design(r, s, run, ok);
 }
@@ -106,6 +107,25 @@ void threshold_json(JsonWriter& j, const ThresholdResult& t) {
   j.end_object();
 }
 
+void describe(JsonWriter& j) {
+  describe_table(j, "design_history.csv", "every margin evaluation of the [design] search",
+                 {{"evaluation", "order"},
+                  {"pattern", "the pattern evaluated"},
+                  {"amplitude", "peak-to-peak deviation (0.01 = 1 %)"},
+                  {"margin",
+                   "least-stable: -max mu_bar; flutter-speed: V_F - speed (empty: "
+                   "+-inf, no flutter in / below the k range)"},
+                  {"stable", "1 when margin > 0"}});
+  describe_table(j, "design_summary.csv", "the threshold amplitude of [design]",
+                 {{"amplitude", "the smallest stable amplitude (bracket's stable end)"},
+                  {"lower", "the bracket's unstable end"},
+                  {"certified", "1 when the dense E-matrix margins have the same signs"}});
+  describe_table(j, "design_patterns.csv", "every candidate pattern at amplitude_max",
+                 {{"margin", "as design_history.csv"}});
+  describe_table(j, "design_blades.csv", "the designed row at the threshold amplitude",
+                 {{"blade", "s"}});
+}
+
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   const RunSpec& run = ctx.run;
   const DesignAnalysis& d = *run.design;
@@ -164,37 +184,10 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   return "";
 }
 
-void describe(JsonWriter& j) {
-  describe_table(j, "design_history.csv", "every margin evaluation of the [design] search",
-                 {{"evaluation", "order"},
-                  {"pattern", "the pattern evaluated"},
-                  {"amplitude", "peak-to-peak deviation (0.01 = 1 %)"},
-                  {"margin",
-                   "least-stable: -max mu_bar; flutter-speed: V_F - speed (empty: "
-                   "+-inf, no flutter in / below the k range)"},
-                  {"stable", "1 when margin > 0"}});
-  describe_table(j, "design_summary.csv", "the threshold amplitude of [design]",
-                 {{"amplitude", "the smallest stable amplitude (bracket's stable end)"},
-                  {"lower", "the bracket's unstable end"},
-                  {"certified", "1 when the dense E-matrix margins have the same signs"}});
-  describe_table(j, "design_patterns.csv", "every candidate pattern at amplitude_max",
-                 {{"margin", "as design_history.csv"}});
-  describe_table(j, "design_blades.csv", "the designed row at the threshold amplitude",
-                 {{"blade", "s"}});
-}
-
 }  // namespace
 
 const Analysis& design_analysis() {
-  static const Analysis a{
-      "design",
-      {"design_history.csv", "design_summary.csv", "design_patterns.csv", "design_blades.csv"},
-      present,
-      read,
-      units,
-      run,
-      nullptr,
-      describe};
+  static const Analysis a{"design", kTables, present, read, units, run, nullptr, describe};
   return a;
 }
 

@@ -122,9 +122,9 @@ void FlutterTables::close() {
 void outcome_json(JsonWriter& j, const FlutterSummary& s, const KRange& range) {
   const FlutterPoint p = flutter_point(s);
   // JSON null for an absent value (JsonWriter writes a non-finite double as null).
-  j.value("status", table_status(s.status)).value("k_F", p.k_F.value_or(kNaN));
-  j.value("nu_F", p.nu_F.value_or(kNaN)).value("V_F", p.V_F.value_or(kNaN));
-  j.value("omega_F", p.omega_F.value_or(kNaN)).value("dominant_r", p.dominant_r);
+  j.value("status", table_status(s.status)).value("k_F", p.k_F);
+  j.value("nu_F", p.nu_F).value("V_F", p.V_F);
+  j.value("omega_F", p.omega_F).value("dominant_r", p.dominant_r);
   j.value("crossings", static_cast<long>(s.crossings.size())).value("eigen_solves", s.eigen_solves);
   if (p.mode != nullptr)
     j.value("inverse_participation_ratio", inverse_participation_ratio(p.mode->blades));

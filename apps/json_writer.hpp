@@ -8,6 +8,7 @@
 // 0xC0/0xC1/0xF5..0xFF; e.g. a Latin-1 case-file name such as "caf\xe9.toml") is written as
 // \ufffd, the Unicode replacement character. Such a path in results.json is then a readable
 // description, not a byte-exact name.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,10 @@ class JsonWriter {
   JsonWriter& value(const std::string& key, long v);
   JsonWriter& value(const std::string& key, bool v);
   JsonWriter& null(const std::string& key);
+  /// A value that may not exist (e.g. no flutter point): null when empty.
+  JsonWriter& value(const std::string& key, const std::optional<double>& v) {
+    return v ? value(key, *v) : null(key);
+  }
   /// Array elements: key "".
   const std::string& str() const { return out_; }
 

@@ -42,7 +42,8 @@ struct Case {
   const char* name;
   CascadeGeometry geometry;
   int blades;
-  double axis, k_min, k_max;
+  double axis;  ///< elastic axis a
+  double k_min, k_max;
 };
 
 class AeroInterpolantAccuracy : public ::testing::TestWithParam<Case> {};

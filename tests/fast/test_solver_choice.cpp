@@ -69,10 +69,10 @@ TEST(SolverChoice, AutoPicksByStructure) {
 }
 
 TEST(SolverChoice, EveryForcedPathAgreesWithDense) {
+  const WakeExcitation exc{3, 1.0};  // engine order 3, unit gust
   const int n = 16;
   const BladeRow row = fasttest::make_row(n, DofModel::Coupled, Kind::Rogue, true);
   const AeroTable table = fasttest::decaying_table(n, 21, 0.0);
-  const WakeExcitation exc{3, 1.0};
   const ForcedResponse ref = response_e_matrix(row, table, exc, 0.98);
   for (SolverChoice c : {SolverChoice::Auto, SolverChoice::Dense, SolverChoice::Woodbury,
                          SolverChoice::Krylov, SolverChoice::Schur}) {

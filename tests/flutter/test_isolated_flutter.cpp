@@ -106,12 +106,12 @@ TEST_P(IsolatedSectionFlutter, RecoversClassicalFlutterSpeed) {
   ASSERT_TRUE(std::isfinite(ref.speed)) << "reference found no flutter";
 
   BladeProperties b;
+  b.omega_alpha = 1.0;  // the reference frequency
   b.mu = s.mu;
   b.a = s.a;
   b.x_alpha = s.x_alpha;
   b.r_alpha = s.r_alpha;
   b.omega_h = s.sigma;
-  b.omega_alpha = 1.0;
   b.zeta_h = s.zeta_h;
   b.zeta_alpha = s.zeta_alpha;
   const BladeRow row = make_tuned_row(2, b, DofModel::Coupled);

@@ -60,17 +60,19 @@ double set_distance(const std::vector<cd>& reference, std::vector<cd> got) {
   return worst;
 }
 
-struct SpectrumCase {
+/// One row of the parameterised tests below (zeta: the structural damping of every mode).
+struct RowCase {
   int blades;
   Pattern pattern;
   DofModel dof;
+  double zeta = 0.002;
 };
 
-class BlockSpectrum : public ::testing::TestWithParam<SpectrumCase> {};
+class BlockSpectrum : public ::testing::TestWithParam<RowCase> {};
 
 TEST_P(BlockSpectrum, EqualsTheEMatrixEigenvaluesAndModesSolveThePhysicalSystem) {
-  const SpectrumCase c = GetParam();
-  const BladeRow row = make_row(c.blades, c.pattern, c.dof, 0.002);
+  const RowCase c = GetParam();
+  const BladeRow row = make_row(c.blades, c.pattern, c.dof, c.zeta);
   const AeroTable table = table_at(c.blades, 0.8);
   const EigenResult reference = eigen_e_matrix(row, table);
   const auto model = detail::make_spectral_model(row, make_eigen_strategy(EigenBackend::Automatic));
@@ -101,8 +103,8 @@ TEST_P(BlockSpectrum, EqualsTheEMatrixEigenvaluesAndModesSolveThePhysicalSystem)
   EXPECT_EQ(model->groups(), period < c.blades ? c.blades / period : 1);
 }
 
-std::vector<SpectrumCase> spectrum_cases() {
-  std::vector<SpectrumCase> out;
+std::vector<RowCase> spectrum_cases() {
+  std::vector<RowCase> out;
   for (DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly, DofModel::BendingOnly}) {
     for (int n : {2, 3, 4, 6, 12}) {
       for (Pattern p : {Pattern::Tuned, Pattern::Alternating, Pattern::PeriodThree,
@@ -122,7 +124,7 @@ using flutter_test::critical_rank_at_k_max;
 using flutter_test::dof_name;
 
 INSTANTIATE_TEST_SUITE_P(Rows, BlockSpectrum, ::testing::ValuesIn(spectrum_cases()),
-                         [](const ::testing::TestParamInfo<SpectrumCase>& info) {
+                         [](const ::testing::TestParamInfo<RowCase>& info) {
                            return "N" + std::to_string(info.param.blades) +
                                   name_of(info.param.pattern) + dof_name(info.param.dof);
                          });
@@ -144,17 +146,10 @@ TEST(BlockSpectrum, PeriodDetection) {
 
 // Flutter searches: Automatic (tuned / periodic / dense physical, tracked per block) against
 // the dense E-matrix search tracking every branch of the row at once.
-struct SearchCase {
-  int blades;
-  Pattern pattern;
-  DofModel dof;
-  double zeta;
-};
-
-class AutomaticSearch : public ::testing::TestWithParam<SearchCase> {};
+class AutomaticSearch : public ::testing::TestWithParam<RowCase> {};
 
 TEST_P(AutomaticSearch, EqualsTheDenseEMatrixSearch) {
-  const SearchCase c = GetParam();
+  const RowCase c = GetParam();
   const BladeRow row = make_row(c.blades, c.pattern, c.dof, c.zeta);
   AeroCache aero(r12::geometry(), c.blades, 0.0);
   FlutterOptions o;
@@ -183,16 +178,16 @@ TEST_P(AutomaticSearch, EqualsTheDenseEMatrixSearch) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rows, AutomaticSearch,
-    ::testing::Values(SearchCase{2, Pattern::Alternating, DofModel::Coupled, 0.0},
-                      SearchCase{3, Pattern::Random, DofModel::Coupled, 0.002},
-                      SearchCase{7, Pattern::Rogue, DofModel::TorsionOnly, 0.0},
-                      SearchCase{7, Pattern::Tuned, DofModel::Coupled, 0.002},
-                      SearchCase{12, Pattern::PeriodThree, DofModel::Coupled, 0.0},
-                      SearchCase{12, Pattern::AlternatingAxis, DofModel::TorsionOnly, 0.002},
-                      SearchCase{56, Pattern::Alternating, DofModel::TorsionOnly, 0.0},
-                      SearchCase{56, Pattern::Tuned, DofModel::TorsionOnly, 0.002},
-                      SearchCase{97, Pattern::Tuned, DofModel::TorsionOnly, 0.0}),
-    [](const ::testing::TestParamInfo<SearchCase>& info) {
+    ::testing::Values(RowCase{2, Pattern::Alternating, DofModel::Coupled, 0.0},
+                      RowCase{3, Pattern::Random, DofModel::Coupled, 0.002},
+                      RowCase{7, Pattern::Rogue, DofModel::TorsionOnly, 0.0},
+                      RowCase{7, Pattern::Tuned, DofModel::Coupled, 0.002},
+                      RowCase{12, Pattern::PeriodThree, DofModel::Coupled, 0.0},
+                      RowCase{12, Pattern::AlternatingAxis, DofModel::TorsionOnly, 0.002},
+                      RowCase{56, Pattern::Alternating, DofModel::TorsionOnly, 0.0},
+                      RowCase{56, Pattern::Tuned, DofModel::TorsionOnly, 0.002},
+                      RowCase{97, Pattern::Tuned, DofModel::TorsionOnly, 0.0}),
+    [](const ::testing::TestParamInfo<RowCase>& info) {
       return "N" + std::to_string(info.param.blades) + name_of(info.param.pattern) +
              dof_name(info.param.dof) + (info.param.zeta > 0.0 ? "Damped" : "Undamped");
     });
