@@ -63,6 +63,18 @@ EigenBackend dense_or_automatic(std::int64_t arg) {
   return arg == 0 ? EigenBackend::DenseEMatrix : EigenBackend::Automatic;
 }
 
+// The counters of a whole search: V_F, |mu_bar| there (the error next to the time) and costs.
+void search_counters(benchmark::State& state, const FlutterSummary& s) {
+  state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
+  state.counters["abs_mu_F"] = s.critical() ? std::abs(s.critical()->mu_bar) : NAN;
+  state.counters["eigen_solves"] = s.eigen_solves;
+  state.counters["aero_tables"] = s.aero_evaluations;
+  state.counters["locus_points"] = s.locus_points;
+  state.counters["crossings"] = static_cast<double>(s.crossings.size());
+  state.counters["eigen_s"] = s.eigen_seconds;
+  state.counters["aero_s"] = s.aero_seconds;
+}
+
 void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backend) {
   FlutterSummary s;
   // The reference (dense E-matrix) with a direct table per k, as before issue 11; every other
@@ -77,14 +89,7 @@ void run_search(benchmark::State& state, const BladeRow& row, EigenBackend backe
     }
     benchmark::DoNotOptimize(s.crossings.data());
   }
-  state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
-  state.counters["abs_mu_F"] = s.critical() ? std::abs(s.critical()->mu_bar) : NAN;
-  state.counters["eigen_solves"] = s.eigen_solves;
-  state.counters["aero_tables"] = s.aero_evaluations;
-  state.counters["locus_points"] = s.locus_points;
-  state.counters["crossings"] = static_cast<double>(s.crossings.size());
-  state.counters["eigen_s"] = s.eigen_seconds;
-  state.counters["aero_s"] = s.aero_seconds;
+  search_counters(state, s);
   state.SetLabel(ToString(s.status) + " " + s.path);
 }
 
@@ -99,10 +104,7 @@ void BM_FlutterSearchTuned(benchmark::State& state) {
 }
 BENCHMARK(BM_FlutterSearchTuned)
     ->ArgNames({"coupled", "dense"})
-    ->Args({0, 0})
-    ->Args({0, 1})
-    ->Args({1, 0})
-    ->Args({1, 1})
+    ->ArgsProduct({{0, 1}, {0, 1}})
     ->Apply(once_in_seconds);
 
 // Random torsional-frequency mistuning, sigma = 0.005, seed 7 (structure/mistuning.hpp).
@@ -165,12 +167,7 @@ void BM_FlutterSearchCritical(benchmark::State& state) {
 }
 BENCHMARK(BM_FlutterSearchCritical)
     ->ArgNames({"damped", "search"})
-    ->Args({0, 0})
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 0})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}})
     ->Apply(once_in_seconds);
 
 // A randomly mistuned large row (sigma = 0.005 on omega_alpha, seed 7, coupled): no period, N d
@@ -212,14 +209,7 @@ void BM_FlutterSearchLargeRow(benchmark::State& state) {
     s = find_flutter(row, aero, o);
     benchmark::DoNotOptimize(s.crossings.data());
   }
-  state.counters["V_F"] = s.critical() ? s.critical()->speed : NAN;
-  state.counters["abs_mu_F"] = s.critical() ? std::abs(s.critical()->mu_bar) : NAN;
-  state.counters["eigen_solves"] = s.eigen_solves;
-  state.counters["aero_tables"] = s.aero_evaluations;
-  state.counters["locus_points"] = s.locus_points;
-  state.counters["crossings"] = static_cast<double>(s.crossings.size());
-  state.counters["eigen_s"] = s.eigen_seconds;
-  state.counters["aero_s"] = s.aero_seconds;
+  search_counters(state, s);
   state.SetLabel(ToString(s.status) + " " + s.eigen_solver);
 }
 BENCHMARK(BM_FlutterSearchLargeRow)->ArgName("rogue")->Arg(0)->Arg(1)->Apply(once_in_seconds);

@@ -45,14 +45,9 @@ class RowSampler {
       : axis_(elastic_axis),
         grid_(detail::collocation_grid(
             detail::resolve_terms(aero, 2.0 * geometry.gap_chord, geometry.stagger, k_max))),
-        rule_(detail::upstream_rule(2.0 * geometry.gap_chord, geometry.stagger, k_min, k_max)) {
-    const double s = 2.0 * geometry.gap_chord;
-    phases_.reserve(blades);
-    for (int r = 0; r < blades; ++r) {
-      const detail::RowKernel kernel(s, geometry.stagger, 2.0 * M_PI * r / blades);
-      phases_.emplace_back(grid_, kernel, rule_);
-    }
-  }
+        rule_(detail::upstream_rule(2.0 * geometry.gap_chord, geometry.stagger, k_min, k_max)),
+        phases_(
+            detail::row_phases(grid_, 2.0 * geometry.gap_chord, geometry.stagger, blades, rule_)) {}
 
   Eigen::RowVectorXd operator()(double t) const {
     const double k = std::exp(t);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "aero/cascade_pressure.hpp"
@@ -69,6 +70,49 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
                            const UpstreamRule& rule)
     : beta_(kernel.beta()), X_(rule.X), d_(kernel.offset()) {
   const int M = grid.M;
+  // The near kernel block in blocks of rows: all nodes x M modes at once would be 16 n M
+  // bytes (hundreds of MB for the longest admissible near regions, admissible_domain.hpp),
+  // the blocks keep it to 16 kNearBlock M. (Up to kNearBlock rows it is one block.)
+  Eigen::MatrixXcd Kn;
+  if (rule.size() <= kNearBlock) {
+    kernel.regular_block(rule.x.data(), rule.size(), grid.x.data(), M, Kn);
+    solve(grid, steady_row_operator(grid, kernel), Kn);
+    return;
+  }
+  solve(grid, steady_row_operator(grid, kernel), Eigen::MatrixXcd(0, M));
+  V_.resize(rule.size(), 3);
+  for (int i0 = 0; i0 < rule.size(); i0 += kNearBlock) {
+    const int rows = std::min(kNearBlock, rule.size() - i0);
+    kernel.regular_block(rule.x.data() + i0, rows, grid.x.data(), M, Kn);
+    V_.middleRows(i0, rows).noalias() = Kn * z_;
+  }
+}
+
+CascadePairs::CascadePairs(const CollocationGrid& grid, const RowKernel& kernel,
+                           const UpstreamRule& rule)
+    : steady(kernel, grid.x.data(), grid.M, grid.x.data(), grid.M),
+      near(kernel, rule.x.data(), rule.size(), grid.x.data(), grid.M) {}
+
+CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
+                           const UpstreamRule& rule, const CascadePairs& pairs)
+    : beta_(kernel.beta()), X_(rule.X), d_(kernel.offset()) {
+  const int M = grid.M;
+  if (pairs.steady.sources() != M || pairs.near.targets() != rule.size()) {
+    throw std::logic_error("CascadePhase: CascadePairs of another grid or near rule");
+  }
+  const PhasePoints nodes(kernel, grid.x.data(), M), upstream(kernel, rule.x.data(), rule.size());
+  Eigen::MatrixXcd K, Kn;
+  pairs.steady.evaluate(kernel, nodes, nodes, K);
+  pairs.near.evaluate(kernel, upstream, nodes, Kn);
+  // As steady_row_operator: the midpoint rule in theta (cascade_pressure.cpp).
+  K *= M_PI / M;
+  K += grid.isolated_steady.cast<cdouble>();
+  solve(grid, K, Kn);
+}
+
+void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0,
+                         const Eigen::MatrixXcd& near) {
+  const int M = grid.M;
   const double w = kPi / M;
   Eigen::MatrixXcd E(M, 3);
   for (int j = 0; j < M; ++j) {
@@ -77,48 +121,116 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
     E(j, 1) = x;
     E(j, 2) = x * x;
   }
-  z_ = solve_dense(steady_row_operator(grid, kernel), E);
+  z_ = solve_dense(b0, E);
   F_ = w * z_.colwise().sum().transpose();
   Xm_ = w * (z_.transpose() * grid.x.cast<cdouble>());
+  // V = K_reg z on the near nodes.
+  V_.noalias() = near * z_;
+  far_moments(grid);
+}
 
-  // V = K_reg z on the near nodes, in blocks of rows: the kernel block of all nodes x M modes
-  // at once would be 16 n M bytes (hundreds of MB for the longest admissible near regions,
-  // admissible_domain.hpp), the blocks keep it to 16 kNearBlock M.
-  V_.resize(rule.size(), 3);
-  Eigen::MatrixXcd Kn;
-  for (int i0 = 0; i0 < rule.size(); i0 += kNearBlock) {
-    const int rows = std::min(kNearBlock, rule.size() - i0);
-    kernel.regular_block(rule.x.data() + i0, rows, grid.x.data(), M, Kn);
-    V_.middleRows(i0, rows).noalias() = Kn * z_;
-  }
-
+void CascadePhase::far_moments(const CollocationGrid& grid) {
   // Far moments: e^{lambda_m D} = e^{lambda_0 D} (e^{2 pi i D/d})^m, D = X - x_q < 0,
-  // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp).
-  const cdouble dbar = std::conj(d_);
-  const cdouble step_l = 2.0 * kPi * kI / d_, step_m = -2.0 * kPi * kI / dbar;
-  const cdouble lam0 = kI * beta_ / d_, mu0 = kI * beta_ / dbar;
-  const double decay = std::abs(std::exp(step_l * (X_ - grid.x(0))));  // slowest source
+  // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp). With
+  // 1/d = (sx - i cx), sx = sin(xi)/s, cx = cos(xi)/s: e^{2 pi i D/d} = e^{2 pi D cx}
+  // e^{2 pi i D sx}, e^{-2 pi i D/conj d} its conjugate, e^{lambda_0 D} = e^{beta D cx}
+  // e^{i beta D sx} and e^{mu_0 D} = e^{-beta D cx} e^{i beta D sx}.
+  const int M = grid.M;
+  const double gap = std::abs(d_);
+  const double cx = d_.imag() / (gap * gap), sx = d_.real() / (gap * gap);
+  const double decay = std::exp(2.0 * kPi * (X_ - grid.x(0)) * cx);  // slowest source
   int m_max = kFarMaxTerms;
   if (decay < 1.0) {
     m_max = static_cast<int>(
         std::min<double>(kFarMaxTerms, std::ceil(std::log(kFarBound) / std::log(decay))));
   }
   m_max = std::max(m_max, 1) + 1;
-  P_ = Eigen::MatrixXcd::Zero(m_max + 1, 3);
-  Q_ = Eigen::MatrixXcd::Zero(m_max + 1, 3);
+  // Row-major accumulators (m_max + 1) x 3, real and imaginary parts apart.
+  const std::size_t rows = static_cast<std::size_t>(m_max) + 1;
+  std::vector<double> pr(3 * rows, 0.0), pi(3 * rows, 0.0), qr(3 * rows, 0.0), qi(3 * rows, 0.0);
   for (int q = 0; q < M; ++q) {
     const double D = X_ - grid.x(q);
-    const cdouble rl = std::exp(step_l * D), rm = std::exp(step_m * D);
-    cdouble el = std::exp(lam0 * D), em = std::exp(mu0 * D) * rm;
-    const Eigen::RowVector3cd zq = z_.row(q);
-    P_.row(0) += el * zq;
+    const double e2 = std::exp(2.0 * kPi * D * cx), eb = std::exp(beta_ * D * cx);
+    const double rlr = e2 * std::cos(2.0 * kPi * D * sx), rli = e2 * std::sin(2.0 * kPi * D * sx);
+    const double cb = std::cos(beta_ * D * sx), sb = std::sin(beta_ * D * sx);
+    double elr = eb * cb, eli = eb * sb;  // e^{lambda_0 D}
+    // e^{mu_0 D} e^{-2 pi i D/conj d}: (cb + i sb)/eb times (rlr - i rli).
+    double emr = (cb * rlr + sb * rli) / eb, emi = (sb * rlr - cb * rli) / eb;
+    double zr[3], zi[3];
+    for (int j = 0; j < 3; ++j) zr[j] = z_(q, j).real(), zi[j] = z_(q, j).imag();
+    for (int j = 0; j < 3; ++j) {
+      pr[j] += elr * zr[j] - eli * zi[j];
+      pi[j] += elr * zi[j] + eli * zr[j];
+    }
     for (int m = 1; m <= m_max; ++m) {
-      el *= rl;
-      P_.row(m) += el * zq;
-      Q_.row(m) += em * zq;
-      em *= rm;
+      const double tr = elr * rlr - eli * rli;
+      eli = elr * rli + eli * rlr;
+      elr = tr;
+      double* __restrict Pr = pr.data() + 3 * m;
+      double* __restrict Pi = pi.data() + 3 * m;
+      double* __restrict Qr = qr.data() + 3 * m;
+      double* __restrict Qi = qi.data() + 3 * m;
+      for (int j = 0; j < 3; ++j) {
+        Pr[j] += elr * zr[j] - eli * zi[j];
+        Pi[j] += elr * zi[j] + eli * zr[j];
+        Qr[j] += emr * zr[j] - emi * zi[j];
+        Qi[j] += emr * zi[j] + emi * zr[j];
+      }
+      const double ur = emr * rlr + emi * rli;  // em *= conj(rl)
+      emi = emi * rlr - emr * rli;
+      emr = ur;
     }
   }
+  P_.resize(m_max + 1, 3);
+  Q_.resize(m_max + 1, 3);
+  for (int m = 0; m <= m_max; ++m) {
+    for (int j = 0; j < 3; ++j) {
+      P_(m, j) = cdouble(pr[3 * m + j], pi[3 * m + j]);
+      Q_(m, j) = cdouble(qr[3 * m + j], qi[3 * m + j]);
+    }
+  }
+}
+
+CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta) const {
+  if (grid.M != z_.rows() || !(beta > 0.0 && beta < 2.0 * kPi)) {
+    throw std::logic_error("CascadePhase::mirrored: another grid or beta outside (0, 2 pi)");
+  }
+  CascadePhase out;
+  out.beta_ = beta;
+  out.X_ = X_;
+  out.d_ = d_;
+  out.z_ = z_.conjugate();
+  out.F_ = F_.conjugate();
+  out.Xm_ = Xm_.conjugate();
+  out.V_ = V_.conjugate();
+  out.far_moments(grid);
+  return out;
+}
+
+std::vector<CascadePhase> row_phases(const CollocationGrid& grid, double gap_semichords,
+                                     double stagger, int blades, const UpstreamRule& rule) {
+  std::vector<CascadePhase> phases;
+  phases.reserve(blades);
+  // Long near regions (rule.size() > kNearBlock): the blocked construction, no kept pairs.
+  const bool keep_pairs = rule.size() <= kNearBlock;
+  std::unique_ptr<CascadePairs> pairs;
+  if (keep_pairs) {
+    pairs = std::make_unique<CascadePairs>(grid, RowKernel(gap_semichords, stagger, 0.0), rule);
+  }
+  for (int r = 0; r < blades; ++r) {
+    const double beta = 2.0 * kPi * r / blades;
+    if (2 * r > blades) {
+      phases.push_back(phases[blades - r].mirrored(grid, beta));
+      continue;
+    }
+    const RowKernel kernel(gap_semichords, stagger, beta);
+    if (keep_pairs) {
+      phases.emplace_back(grid, kernel, rule, *pairs);
+    } else {
+      phases.emplace_back(grid, kernel, rule);
+    }
+  }
+  return phases;
 }
 
 CanonicalForces CascadePhase::forces(const FrequencyTerms& terms) const {

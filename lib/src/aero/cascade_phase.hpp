@@ -26,6 +26,8 @@
 // k-independent moments P_jm = sum_q z_jq e^{lambda_m (X - x_q)}, Q_jm likewise with mu_m.
 // V_j, P_jm, Q_jm and z_j belong to CascadePhase; u_iso, the tail and e^{i k x_i} w_i do not
 // depend on beta and belong to FrequencyTerms.
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "aero/collocation_grid.hpp"
@@ -72,9 +74,19 @@ class FrequencyTerms {
 };
 
 /// The beta-dependent, k-independent part of the cascade problem for one phase angle.
+/// The beta-independent kernel pairs of a row on one grid and near rule: the steady operator's
+/// (nodes x nodes) and the near region's (near nodes x nodes), for CascadePhase.
+struct CascadePairs {
+  CascadePairs(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule);
+  RowKernelPairs steady, near;
+};
+
 class CascadePhase {
  public:
   CascadePhase(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule);
+  /// The same from the row's kept pairs (built from a kernel of the same gap and stagger).
+  CascadePhase(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule,
+               const CascadePairs& pairs);
 
   /// Force integrals at the k of `terms` (same grid size and near rule as the constructor's;
   /// std::logic_error otherwise).
@@ -82,13 +94,30 @@ class CascadePhase {
 
   int terms() const { return static_cast<int>(z_.rows()); }
 
+  /// The phase `beta` (in (0, 2 pi)) = 2 pi - this one's, on the same grid and rule. For real
+  /// Delta, conj f_beta(z) = f_{2 pi - beta}(conj z) (row_kernel.hpp) gives K_{2 pi - beta}(Delta)
+  /// = conj K_beta(Delta), so B0(2 pi - beta) = conj B0(beta) (the isolated part is real) and z_j,
+  /// F_j, X_j and V_j are the conjugates of this phase's (e_j real); the far moments depend on beta
+  /// through lambda_m, mu_m and are computed anew. No LU, no kernel block: half a row's cost.
+  CascadePhase mirrored(const CollocationGrid& grid, double beta) const;
+
  private:
-  double beta_, X_;
+  CascadePhase() = default;
+  // From B0 and the near kernel block: z, the force integrals, V and the far moments.
+  void solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0, const Eigen::MatrixXcd& near);
+  void far_moments(const CollocationGrid& grid);
+
+  double beta_ = 0.0, X_ = 0.0;
   cdouble d_;
   Eigen::MatrixXcd z_;       // M x 3: B0^{-1} [1, x, x^2]
   Eigen::Vector3cd F_, Xm_;  // force integrals of z_j
   Eigen::MatrixXcd V_;       // near nodes x 3: regular induced velocity of z_j
   Eigen::MatrixXcd P_, Q_;   // (m_max + 1) x 3: far moments (Q_ row 0 unused)
 };
+
+/// Every phase beta_r = 2 pi r / N of a row (r = 0 .. N - 1, gap in semichords, stagger in
+/// rad): r <= N/2 built, r > N/2 mirrored from N - r (CascadePhase::mirrored).
+std::vector<CascadePhase> row_phases(const CollocationGrid& grid, double gap_semichords,
+                                     double stagger, int blades, const UpstreamRule& rule);
 
 }  // namespace bladerow::detail

@@ -1,5 +1,6 @@
 #include "aero/row_kernel.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -77,6 +78,11 @@ RowKernel::RowKernel(double gap_semichords, double stagger, double beta)
     for (int j = 0; j <= n; ++j) c += ex[j] * bt[n - j];
     taylor_[n - 1] = c;
   }
+  cdouble inv_power = 1.0 / d_;  // d^{-(n+1)}
+  for (int n = 0; n < kTaylorTerms; ++n) {
+    regular_taylor_[n] = -taylor_[n] * (inv_power.real() / (2.0 * kPi));
+    inv_power /= d_;
+  }
 }
 
 cdouble RowKernel::f(cdouble z) const {
@@ -126,6 +132,19 @@ struct TaylorTermCount {
 
 }  // namespace
 
+int RowKernel::regular_near_terms(double delta) const {
+  // |delta/d| = |delta|/s for both row directions: one real-argument series serves both.
+  static const TaylorTermCount taylor_terms;
+  return taylor_terms(delta * delta / (gap_ * gap_));
+}
+
+cdouble RowKernel::regular_near(double delta) const {
+  const int n = regular_near_terms(delta);
+  cdouble sum = 0.0;
+  for (int m = n - 1; m >= 0; --m) sum = sum * delta + regular_taylor_[m];
+  return sum;
+}
+
 void RowKernel::regular_block(const double* targets, int n_targets, const double* sources,
                               int n_sources, Eigen::MatrixXcd& out) const {
   // f(z) = -2 pi i e^{i beta z} / (1 - e^{2 pi i z}), z = (x_t - x_s)/d, written with
@@ -134,7 +153,6 @@ void RowKernel::regular_block(const double* targets, int n_targets, const double
   // With 1/d = (sin xi - i cos xi)/s, i beta x/d = (beta x/s)(cos xi + i sin xi) and
   // i beta x/conj(d) = (beta x/s)(-cos xi + i sin xi): the factors of d and conj(d) (C, D) share
   // their phase and have reciprocal moduli.
-  static const TaylorTermCount taylor_terms;
   out.resize(n_targets, n_sources);
   const cdouble inv_d = 1.0 / d_, inv_dbar = 1.0 / dbar_;
   const double cx = std::cos(stagger_) / gap_, sx = std::sin(stagger_) / gap_;
@@ -153,7 +171,6 @@ void RowKernel::regular_block(const double* targets, int n_targets, const double
     tBr(i) = b.real(), tBi(i) = b.imag(), tDr(i) = d.real(), tDi(i) = d.imag();
   }
   const double near = kTaylorRadius * gap_;
-  const double inv_gap2 = 1.0 / (gap_ * gap_);
   const double inv_2pi = 1.0 / (2.0 * kPi);
   Eigen::ArrayXd re(n_targets), im(n_targets);
   for (int j = 0; j < n_sources; ++j) {
@@ -201,10 +218,7 @@ void RowKernel::regular_block(const double* targets, int n_targets, const double
     for (int i = 0; i < n_targets; ++i) {
       const double delta = targets[i] - xs;
       if (std::abs(delta) < near) {
-        // |delta/d| = |delta|/s for both row directions.
-        const int n = taylor_terms(delta * delta * inv_gap2);
-        out(i, j) = -(taylor(delta * inv_d, n) * inv_d + taylor(delta * inv_dbar, n) * inv_dbar) /
-                    (4.0 * kPi);
+        out(i, j) = regular_near(delta);
       } else if (std::isfinite(re(i)) && std::isfinite(im(i))) {
         out(i, j) = cdouble(re(i), im(i));
       } else {
@@ -289,6 +303,124 @@ void RowKernel::far_upstream_block(double X, const double* sources, int n_source
         std::exp(ik * sources[q]) * exp_integral_e1_imag(k * (sources[q] - X)) / (2.0 * kPi);
     out(q) = 0.5 * kI * eikx * series - tail;
   }
+}
+
+}  // namespace bladerow::detail
+
+namespace bladerow::detail {
+
+PhasePoints::PhasePoints(const RowKernel& kernel, const double* x, int n)
+    : m(n), inv_m(n), ph_re(n), ph_im(n) {
+  const double bc = kernel.beta() * std::cos(kernel.stagger()) / kernel.gap();
+  const double bs = kernel.beta() * std::sin(kernel.stagger()) / kernel.gap();
+  for (int i = 0; i < n; ++i) {
+    m(i) = std::exp(bc * x[i]);
+    inv_m(i) = 1.0 / m(i);
+    ph_re(i) = std::cos(bs * x[i]);
+    ph_im(i) = std::sin(bs * x[i]);
+  }
+}
+
+RowKernelPairs::RowKernelPairs(const RowKernel& kernel, const double* targets, int n_targets,
+                               const double* sources, int n_sources)
+    : rho1_re_(n_targets, n_sources),
+      rho1_im_(n_targets, n_sources),
+      rho2_re_(n_targets, n_sources),
+      rho2_im_(n_targets, n_sources),
+      pole_(n_targets, n_sources) {
+  const double s = kernel.gap(), xi = kernel.stagger();
+  const cdouble d = kernel.offset(), dbar = std::conj(d);
+  const cdouble c1 = kI / (2.0 * d), c2 = kI / (2.0 * dbar);
+  const double near = kTaylorRadius * s;
+  // B(x) = e^{2 pi i x/d} = e^{2 pi x cx} e^{2 pi i x sx}, D(x) = e^{2 pi i x/conj d} = the
+  // same phase over the same magnitude.
+  const double cx = std::cos(xi) / s, sx = std::sin(xi) / s;
+  auto factors = [&](double x, cdouble& b, cdouble& dd) {
+    const double e = std::exp(2.0 * kPi * x * cx);
+    const cdouble p = std::polar(1.0, 2.0 * kPi * x * sx);
+    b = e * p;
+    dd = p / e;
+  };
+  struct Near {
+    Eigen::Index index;
+    double delta;
+    int terms;
+  };
+  std::vector<Near> near_pairs;
+  std::vector<cdouble> tb(n_targets), td(n_targets);
+  for (int i = 0; i < n_targets; ++i) factors(targets[i], tb[i], td[i]);
+  for (int j = 0; j < n_sources; ++j) {
+    cdouble sb, sd;
+    factors(sources[j], sb, sd);
+    for (int i = 0; i < n_targets; ++i) {
+      const double delta = targets[i] - sources[j];
+      if (std::abs(delta) < near) {
+        near_pairs.push_back({static_cast<Eigen::Index>(j) * n_targets + i, delta,
+                              kernel.regular_near_terms(delta)});
+        rho1_re_(i, j) = rho1_im_(i, j) = rho2_re_(i, j) = rho2_im_(i, j) = pole_(i, j) = 0.0;
+        continue;
+      }
+      const cdouble r1 = c1 * sb / (sb - tb[i]), r2 = c2 * sd / (sd - td[i]);
+      rho1_re_(i, j) = r1.real(), rho1_im_(i, j) = r1.imag();
+      rho2_re_(i, j) = r2.real(), rho2_im_(i, j) = r2.imag();
+      pole_(i, j) = 1.0 / (2.0 * kPi * delta);
+    }
+  }
+  std::stable_sort(near_pairs.begin(), near_pairs.end(),
+                   [](const Near& a, const Near& b) { return a.terms > b.terms; });
+  const int most = near_pairs.empty() ? 0 : near_pairs.front().terms;
+  near_count_.assign(most, 0);
+  for (const Near& p : near_pairs) {
+    near_index_.push_back(p.index);
+    near_delta_.push_back(p.delta);
+    for (int n = 0; n < p.terms; ++n) ++near_count_[n];
+  }
+}
+
+void RowKernelPairs::evaluate(const RowKernel& kernel, const PhasePoints& targets,
+                              const PhasePoints& sources, Eigen::MatrixXcd& out) const {
+  const int nt = this->targets(), ns = this->sources();
+  out.resize(nt, ns);
+  for (int j = 0; j < ns; ++j) {
+    // e^{i beta Delta sx} = ph_t conj(ph_s), e^{beta Delta cx} = m_t / m_s.
+    const double sr = sources.ph_re(j), si = sources.ph_im(j);
+    const double sm = sources.m(j), sim = sources.inv_m(j);
+    const double* __restrict tr = targets.ph_re.data();
+    const double* __restrict ti = targets.ph_im.data();
+    const double* __restrict tm = targets.m.data();
+    const double* __restrict tim = targets.inv_m.data();
+    const double* __restrict a_re = &rho1_re_(0, j);
+    const double* __restrict a_im = &rho1_im_(0, j);
+    const double* __restrict b_re = &rho2_re_(0, j);
+    const double* __restrict b_im = &rho2_im_(0, j);
+    const double* __restrict p = &pole_(0, j);
+    double* __restrict o = reinterpret_cast<double*>(out.col(j).data());
+    for (int i = 0; i < nt; ++i) {
+      const double phr = tr[i] * sr + ti[i] * si, phi = ti[i] * sr - tr[i] * si;
+      const double up = tm[i] * sim, down = tim[i] * sm;
+      const double vr = up * a_re[i] + down * b_re[i], vi = up * a_im[i] + down * b_im[i];
+      o[2 * i] = phr * vr - phi * vi + p[i];
+      o[2 * i + 1] = phr * vi + phi * vr;
+    }
+  }
+  // The near pairs: regular_near's Horner recurrence for all of them at once (a pair joins
+  // at its own number of terms with sum 0, so 0 * delta + c = c as there), vectorised.
+  const std::size_t np = near_delta_.size();
+  std::vector<double> sr(np, 0.0), si(np, 0.0);
+  const std::array<cdouble, RowKernel::kTaylorTerms>& c = kernel.regular_series();
+  for (int n = static_cast<int>(near_count_.size()) - 1; n >= 0; --n) {
+    const int count = near_count_[n];
+    const double cr = c[n].real(), ci = c[n].imag();
+    const double* __restrict dl = near_delta_.data();
+    double* __restrict pr = sr.data();
+    double* __restrict pi = si.data();
+    for (int p = 0; p < count; ++p) {
+      pr[p] = pr[p] * dl[p] + cr;
+      pi[p] = pi[p] * dl[p] + ci;
+    }
+  }
+  cdouble* o = out.data();
+  for (std::size_t p = 0; p < np; ++p) o[near_index_[p]] = cdouble(sr[p], si[p]);
 }
 
 }  // namespace bladerow::detail

@@ -20,6 +20,7 @@
 // real axis, its nearest singularities at the other blades, |Im| = s cos xi away.
 #include <array>
 #include <complex>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -29,6 +30,8 @@ using cdouble = std::complex<double>;
 
 class RowKernel {
  public:
+  static constexpr int kTaylorTerms = 34;  // terms kept of the Taylor series of f(z) - 1/z
+
   /// gap_semichords = s/b > 0, stagger [rad], beta [rad] (any value; reduced to [0, 2 pi)).
   RowKernel(double gap_semichords, double stagger, double beta);
 
@@ -51,6 +54,13 @@ class RowKernel {
   void far_upstream_block(double X, const double* sources, int n_sources, double k,
                           Eigen::VectorXcd& out) const;
 
+  /// K_reg(delta) from its Taylor series in delta, for |delta| < 0.1 s (regular_block's rule
+  /// for the number of terms).
+  cdouble regular_near(double delta) const;
+  /// The terms regular_near sums at delta, and the series' coefficients (of delta^n).
+  int regular_near_terms(double delta) const;
+  const std::array<cdouble, kTaylorTerms>& regular_series() const { return regular_taylor_; }
+
   /// Distance upstream beyond which far_upstream_integral's series converges quickly.
   double far_min_distance() const { return far_distance_; }
   double gap() const { return gap_; }
@@ -64,12 +74,54 @@ class RowKernel {
   cdouble taylor(cdouble z) const;             // f(z) - 1/z by its series, |z| < kTaylorRadius
   cdouble taylor(cdouble z, int terms) const;  // the same, first `terms` terms
 
-  static constexpr int kTaylorTerms = 34;
   static const std::array<cdouble, kTaylorTerms + 1>& bernoulli_series();
   double gap_, stagger_, beta_;
   cdouble d_, dbar_;
   double far_distance_;
   std::array<cdouble, kTaylorTerms> taylor_{};  // f(z) - 1/z = sum_n taylor_[n] z^n, |z| < 1
+  // K_reg(Delta) = sum_n regular_taylor_[n] Delta^n for real Delta, |Delta| < s: both row
+  // directions in one series, regular_taylor_[n] = -taylor_[n] Re(d^{-(n+1)})/(2 pi)
+  // (d^{-(n+1)} + conj(d)^{-(n+1)} = 2 Re d^{-(n+1)}).
+  std::array<cdouble, kTaylorTerms> regular_taylor_{};
+};
+
+/// The factors of one phase angle at a set of points x: m = e^{beta x cos(xi)/s} (and 1/m),
+/// ph = e^{i beta x sin(xi)/s}, so that e^{i beta x/d} = m ph and e^{i beta x/conj d} = ph/m.
+struct PhasePoints {
+  Eigen::ArrayXd m, inv_m, ph_re, ph_im;
+  PhasePoints(const RowKernel& kernel, const double* x, int n);
+};
+
+/// K_reg of one row geometry on fixed target and source points, for many beta: what does not
+/// depend on beta is kept. With Delta = x_t - x_s, cx = cos(xi)/s, sx = sin(xi)/s and
+/// regular_block's B(x) = e^{2 pi i x/d}, D(x) = e^{2 pi i x/conj d}, its closed form is
+///   K_reg = e^{i beta Delta sx} [ e^{beta Delta cx} rho1 + e^{-beta Delta cx} rho2 ] + 1/(2 pi
+///   Delta), rho1 = c1 B_s/(B_s - B_t),  rho2 = c2 D_s/(D_s - D_t),  c1 = i/(2 d),  c2 = i/(2 conj
+///   d),
+/// because A_t/A_s = e^{i beta Delta/d} = e^{beta Delta (cx + i sx)} and C_t/C_s = e^{beta Delta
+/// (-cx + i sx)}: rho1, rho2 and 1/(2 pi Delta) are kept per pair, and a phase angle costs ~20
+/// flops a pair and no division. Pairs nearer than 0.1 s take RowKernel::regular_near (as in
+/// regular_block). The magnitudes stay in range where regular_block's do (|x| cx < ~100).
+class RowKernelPairs {
+ public:
+  RowKernelPairs(const RowKernel& kernel, const double* targets, int n_targets,
+                 const double* sources, int n_sources);
+
+  /// out(i, j) = K_reg(targets[i] - sources[j]) of `kernel` (same gap and stagger; any beta),
+  /// with its PhasePoints at the targets and at the sources.
+  void evaluate(const RowKernel& kernel, const PhasePoints& targets, const PhasePoints& sources,
+                Eigen::MatrixXcd& out) const;
+
+  int targets() const { return static_cast<int>(rho1_re_.rows()); }
+  int sources() const { return static_cast<int>(rho1_re_.cols()); }
+
+ private:
+  Eigen::ArrayXXd rho1_re_, rho1_im_, rho2_re_, rho2_im_, pole_;  // 0 at the near pairs
+  // The near pairs, by their number of Taylor terms, most first: their index in out, delta,
+  // and near_count_[n] = how many have more than n terms (a prefix).
+  std::vector<Eigen::Index> near_index_;
+  std::vector<double> near_delta_;
+  std::vector<int> near_count_;
 };
 
 }  // namespace bladerow::detail

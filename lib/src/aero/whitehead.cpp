@@ -67,9 +67,8 @@ std::vector<AeroCoefficients> cascade_coefficients_all(const CascadeGeometry& ge
   const detail::FrequencyTerms& terms = frequency_terms(grid, rule, k);
   std::vector<AeroCoefficients> out;
   out.reserve(blades);
-  for (int r = 0; r < blades; ++r) {
-    const detail::RowKernel kernel(s, geometry.stagger, 2.0 * M_PI * r / blades);
-    const detail::CascadePhase phase(grid, kernel, rule);
+  for (const detail::CascadePhase& phase :
+       detail::row_phases(grid, s, geometry.stagger, blades, rule)) {
     out.push_back(detail::coefficients_from_forces(phase.forces(terms), k, elastic_axis));
   }
   return out;
