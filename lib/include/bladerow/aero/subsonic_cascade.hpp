@@ -22,8 +22,19 @@
 //   beta_minus < beta + 2 pi m < beta_plus,
 //   beta_pm = s (M k / B^2) (M sin xi +- sqrt(1 - M^2 cos^2 xi)),
 // and beta = beta_pm (mod 2 pi) is a resonance: a mode with zero axial wavenumber in the
-// transformed frame, where the linear theory's coefficients are infinite (like
-// |beta - beta_pm|^{-1/2}).
+// transformed frame, whose kernel amplitude 1/Gamma is infinite there (like
+// |beta - beta_pm|^{-1/2}); the coefficients stay finite and reach their limit with a
+// square-root cusp (docs/compressible.md §3).
+//
+// Accuracy (docs/compressible.md §4). The default resolution's discretisation error is below
+// 1e-10 relative to the largest coefficient (against 128 pressure modes, M 0.5 / 0.9); the
+// other blades' kernel (a piecewise Chebyshev series, truncation ~e^{-32} of its size) and the
+// modal sums (truncated at e^{-40}) add ~1e-13. Against the tests' independent physical-frame
+// doublet lattice: <= 1e-5 asserted, 7.1e-7 measured on the CI's 30 cases, 3.0e-6 on every
+// beta of N = 56 (beta within 0.02 rad of a resonance skipped), both limited by the lattice. At
+// M = 0 the discrete system is Whitehead's (whitehead.hpp) to ~1e-15. Within
+// SubsonicOptions::resonance_tolerance of a resonance: AcousticResonanceError; beside it the
+// square-root cusp moves the coefficients by ~|C| sqrt(|beta - beta_res|).
 #include <stdexcept>
 #include <string>
 #include <vector>
