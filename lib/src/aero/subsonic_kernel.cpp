@@ -219,24 +219,42 @@ cdouble RowDifference::far_modes(long m0, long count, long step, double t) const
   const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, ds = kTwoPi / f_.s2;
   const cdouble E0 = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
   const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n)), r2 = r * r;
-  double e[2][2] = {{E0.real(), E0.imag()}, {(E0 * r).real(), (E0 * r).imag()}};
-  double acc[2][2] = {{0.0, 0.0}, {0.0, 0.0}};
-  for (long i = 0; i < count; ++i) {
-    const int lane = static_cast<int>(i & 1);
-    const double sigma = (beta_ + kTwoPi * (m0 + i * step)) / f_.s2, as = std::abs(sigma);
-    const double g = std::sqrt((as - f_.kappa) * (as + f_.kappa)), ag = as + g;
+  const cdouble E1 = E0 * r;
+  // Lane-parallel form (modes i and i + 1 side by side), so that the compiler may pair the two
+  // square roots and divisions.
+  double er[2] = {E0.real(), E1.real()}, ei[2] = {E0.imag(), E1.imag()};
+  double sr[2] = {0.0, 0.0}, si[2] = {0.0, 0.0};
+  const double r2r = r2.real(), r2i = r2.imag(), kap = f_.kappa;
+  auto lane = [&](double sigma, double& xr, double& xi) {
+    const double as = std::abs(sigma);
+    const double g = std::sqrt((as - kap) * (as + kap)), ag = as + g;
     const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
     const double dN = -delta * (c2 * as * ag * inv + n2);
     const double em1 = expm1_fast(delta * z);
-    const double xr = (1.0 + em1) * dN + as * wr * em1, xi = as * wi * em1;
-    double* E = e[lane];
-    acc[lane][0] += E[0] * xr - E[1] * xi;
-    acc[lane][1] += E[0] * xi + E[1] * xr;
-    const double er = E[0] * r2.real() - E[1] * r2.imag();
-    E[1] = E[0] * r2.imag() + E[1] * r2.real();
-    E[0] = er;
+    xr = (1.0 + em1) * dN + as * wr * em1;
+    xi = as * wi * em1;
+  };
+  long i = 0;
+  for (; i + 1 < count; i += 2) {
+    double xr[2], xi[2];
+    for (int l = 0; l < 2; ++l) {
+      lane((beta_ + kTwoPi * (m0 + (i + l) * step)) / f_.s2, xr[l], xi[l]);
+    }
+    for (int l = 0; l < 2; ++l) {
+      sr[l] += er[l] * xr[l] - ei[l] * xi[l];
+      si[l] += er[l] * xi[l] + ei[l] * xr[l];
+      const double t0 = er[l] * r2r - ei[l] * r2i;
+      ei[l] = er[l] * r2i + ei[l] * r2r;
+      er[l] = t0;
+    }
   }
-  return {acc[0][0] + acc[1][0], acc[0][1] + acc[1][1]};
+  if (i < count) {
+    double xr, xi;
+    lane((beta_ + kTwoPi * (m0 + i * step)) / f_.s2, xr, xi);
+    sr[0] += er[0] * xr - ei[0] * xi;
+    si[0] += er[0] * xi + ei[0] * xr;
+  }
+  return {sr[0] + sr[1], si[0] + si[1]};
 }
 
 cdouble RowDifference::upstream_tail() const {
