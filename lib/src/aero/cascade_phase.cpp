@@ -9,6 +9,7 @@
 #include "aero/dense_solve.hpp"
 #include "aero/exp_integral.hpp"
 #include "aero/isolated_upstream.hpp"
+#include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
 
@@ -101,13 +102,13 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
     throw std::logic_error("CascadePhase: CascadePairs of another grid or near rule");
   }
   const PhasePoints nodes(kernel, grid.x.data(), M), upstream(kernel, rule.x.data(), rule.size());
-  Eigen::MatrixXcd K, Kn;
+  Eigen::MatrixXcd K;
   pairs.steady.evaluate(kernel, nodes, nodes, K);
-  pairs.near.evaluate(kernel, upstream, nodes, Kn);
   // As steady_row_operator: the midpoint rule in theta (cascade_pressure.cpp).
   K *= M_PI / M;
   K += grid.isolated_steady.cast<cdouble>();
-  solve(grid, K, Kn);
+  solve(grid, K, Eigen::MatrixXcd(0, M));
+  pairs.near.apply(kernel, upstream, nodes, z_, V_);  // V = K_reg z on the near nodes
 }
 
 void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0,
@@ -129,6 +130,7 @@ void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0
   far_moments(grid);
 }
 
+BLADEROW_SIMD_CLONES
 void CascadePhase::far_moments(const CollocationGrid& grid) {
   // Far moments: e^{lambda_m D} = e^{lambda_0 D} (e^{2 pi i D/d})^m, D = X - x_q < 0,
   // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp). With

@@ -1,5 +1,7 @@
 #include "aero/dense_solve.hpp"
 
+#include "aero/simd_clones.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -7,6 +9,7 @@
 
 namespace bladerow::detail {
 
+BLADEROW_SIMD_CLONES
 Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& B) {
   const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
   if (A.cols() != n || B.rows() != n) throw std::invalid_argument("solve_dense: shapes");

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include "aero/exp_integral.hpp"
+#include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
 
@@ -377,50 +379,112 @@ RowKernelPairs::RowKernelPairs(const RowKernel& kernel, const double* targets, i
   }
 }
 
-void RowKernelPairs::evaluate(const RowKernel& kernel, const PhasePoints& targets,
-                              const PhasePoints& sources, Eigen::MatrixXcd& out) const {
-  const int nt = this->targets(), ns = this->sources();
-  out.resize(nt, ns);
-  for (int j = 0; j < ns; ++j) {
-    // e^{i beta Delta sx} = ph_t conj(ph_s), e^{beta Delta cx} = m_t / m_s.
-    const double sr = sources.ph_re(j), si = sources.ph_im(j);
-    const double sm = sources.m(j), sim = sources.inv_m(j);
-    const double* __restrict tr = targets.ph_re.data();
-    const double* __restrict ti = targets.ph_im.data();
-    const double* __restrict tm = targets.m.data();
-    const double* __restrict tim = targets.inv_m.data();
-    const double* __restrict a_re = &rho1_re_(0, j);
-    const double* __restrict a_im = &rho1_im_(0, j);
-    const double* __restrict b_re = &rho2_re_(0, j);
-    const double* __restrict b_im = &rho2_im_(0, j);
-    const double* __restrict p = &pole_(0, j);
-    double* __restrict o = reinterpret_cast<double*>(out.col(j).data());
-    for (int i = 0; i < nt; ++i) {
-      const double phr = tr[i] * sr + ti[i] * si, phi = ti[i] * sr - tr[i] * si;
-      const double up = tm[i] * sim, down = tim[i] * sm;
-      const double vr = up * a_re[i] + down * b_re[i], vi = up * a_im[i] + down * b_im[i];
-      o[2 * i] = phr * vr - phi * vi + p[i];
-      o[2 * i + 1] = phr * vi + phi * vr;
-    }
+BLADEROW_SIMD_CLONES
+void RowKernelPairs::column(int j, const PhasePoints& targets, const PhasePoints& sources,
+                            double* re, double* im) const {
+  // e^{i beta Delta sx} = ph_t conj(ph_s), e^{beta Delta cx} = m_t / m_s.
+  const int nt = this->targets();
+  const double sr = sources.ph_re(j), si = sources.ph_im(j);
+  const double sm = sources.m(j), sim = sources.inv_m(j);
+  const double* __restrict tr = targets.ph_re.data();
+  const double* __restrict ti = targets.ph_im.data();
+  const double* __restrict tm = targets.m.data();
+  const double* __restrict tim = targets.inv_m.data();
+  const double* __restrict a_re = &rho1_re_(0, j);
+  const double* __restrict a_im = &rho1_im_(0, j);
+  const double* __restrict b_re = &rho2_re_(0, j);
+  const double* __restrict b_im = &rho2_im_(0, j);
+  const double* __restrict p = &pole_(0, j);
+  double* __restrict o_re = re;
+  double* __restrict o_im = im;
+  for (int i = 0; i < nt; ++i) {
+    const double phr = tr[i] * sr + ti[i] * si, phi = ti[i] * sr - tr[i] * si;
+    const double up = tm[i] * sim, down = tim[i] * sm;
+    const double vr = up * a_re[i] + down * b_re[i], vi = up * a_im[i] + down * b_im[i];
+    o_re[i] = phr * vr - phi * vi + p[i];
+    o_im[i] = phr * vi + phi * vr;
   }
-  // The near pairs: regular_near's Horner recurrence for all of them at once (a pair joins
-  // at its own number of terms with sum 0, so 0 * delta + c = c as there), vectorised.
+}
+
+void RowKernelPairs::near_values(const RowKernel& kernel, std::vector<double>& re,
+                                 std::vector<double>& im) const {
+  // regular_near's Horner recurrence for all near pairs at once (a pair joins at its own
+  // number of terms with sum 0, so 0 * delta + c = c as there), vectorised.
   const std::size_t np = near_delta_.size();
-  std::vector<double> sr(np, 0.0), si(np, 0.0);
+  re.assign(np, 0.0);
+  im.assign(np, 0.0);
   const std::array<cdouble, RowKernel::kTaylorTerms>& c = kernel.regular_series();
   for (int n = static_cast<int>(near_count_.size()) - 1; n >= 0; --n) {
     const int count = near_count_[n];
     const double cr = c[n].real(), ci = c[n].imag();
     const double* __restrict dl = near_delta_.data();
-    double* __restrict pr = sr.data();
-    double* __restrict pi = si.data();
+    double* __restrict pr = re.data();
+    double* __restrict pi = im.data();
     for (int p = 0; p < count; ++p) {
       pr[p] = pr[p] * dl[p] + cr;
       pi[p] = pi[p] * dl[p] + ci;
     }
   }
+}
+
+void RowKernelPairs::evaluate(const RowKernel& kernel, const PhasePoints& targets,
+                              const PhasePoints& sources, Eigen::MatrixXcd& out) const {
+  const int nt = this->targets(), ns = this->sources();
+  out.resize(nt, ns);
+  std::vector<double> re(nt), im(nt);
+  for (int j = 0; j < ns; ++j) {
+    column(j, targets, sources, re.data(), im.data());
+    for (int i = 0; i < nt; ++i) out(i, j) = cdouble(re[i], im[i]);
+  }
+  std::vector<double> nr, ni;
+  near_values(kernel, nr, ni);
   cdouble* o = out.data();
-  for (std::size_t p = 0; p < np; ++p) o[near_index_[p]] = cdouble(sr[p], si[p]);
+  for (std::size_t p = 0; p < nr.size(); ++p) o[near_index_[p]] = cdouble(nr[p], ni[p]);
+}
+
+namespace {
+
+// acc_c += k z_c over n rows for the columns c of one source (z_c = zr[c] + i zi[c]).
+BLADEROW_SIMD_CLONES
+void accumulate(int n, int cols, const double* __restrict kr, const double* __restrict ki,
+                const double* zr, const double* zi, double* __restrict acc) {
+  for (int c = 0; c < cols; ++c) {
+    double* __restrict ar = acc + 2 * c * n;
+    double* __restrict ai = ar + n;
+    const double a = zr[c], b = zi[c];
+    for (int i = 0; i < n; ++i) {
+      ar[i] += kr[i] * a - ki[i] * b;
+      ai[i] += kr[i] * b + ki[i] * a;
+    }
+  }
+}
+
+}  // namespace
+
+void RowKernelPairs::apply(const RowKernel& kernel, const PhasePoints& targets,
+                           const PhasePoints& sources, const Eigen::MatrixXcd& z,
+                           Eigen::MatrixXcd& out) const {
+  const int nt = this->targets(), ns = this->sources(), cols = static_cast<int>(z.cols());
+  if (z.rows() != ns || cols > 3) throw std::logic_error("RowKernelPairs::apply: shapes");
+  std::vector<double> kr(nt), ki(nt), acc(static_cast<std::size_t>(2 * cols) * nt, 0.0);
+  double zr[3], zi[3];
+  for (int j = 0; j < ns; ++j) {
+    column(j, targets, sources, kr.data(), ki.data());
+    for (int c = 0; c < cols; ++c) zr[c] = z(j, c).real(), zi[c] = z(j, c).imag();
+    accumulate(nt, cols, kr.data(), ki.data(), zr, zi, acc.data());
+  }
+  out.resize(nt, cols);
+  for (int c = 0; c < cols; ++c) {
+    for (int i = 0; i < nt; ++i)
+      out(i, c) = cdouble(acc[2 * c * nt + i], acc[(2 * c + 1) * nt + i]);
+  }
+  // The near pairs (0 in the columns above).
+  std::vector<double> nr, ni;
+  near_values(kernel, nr, ni);
+  for (std::size_t p = 0; p < nr.size(); ++p) {
+    const Eigen::Index i = near_index_[p] % nt, j = near_index_[p] / nt;
+    out.row(i) += cdouble(nr[p], ni[p]) * z.row(j);
+  }
 }
 
 }  // namespace bladerow::detail

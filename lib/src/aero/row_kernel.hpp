@@ -111,11 +111,21 @@ class RowKernelPairs {
   /// with its PhasePoints at the targets and at the sources.
   void evaluate(const RowKernel& kernel, const PhasePoints& targets, const PhasePoints& sources,
                 Eigen::MatrixXcd& out) const;
+  /// out = K_reg z (n_targets x z.cols(), z.cols() <= 3) without forming K_reg: each source's
+  /// column is applied as it is computed.
+  void apply(const RowKernel& kernel, const PhasePoints& targets, const PhasePoints& sources,
+             const Eigen::MatrixXcd& z, Eigen::MatrixXcd& out) const;
 
   int targets() const { return static_cast<int>(rho1_re_.rows()); }
   int sources() const { return static_cast<int>(rho1_re_.cols()); }
 
  private:
+  // One source's column of the closed form (near pairs 0) into re, im (n_targets each).
+  void column(int j, const PhasePoints& targets, const PhasePoints& sources, double* re,
+              double* im) const;
+  // The near pairs' values (regular_near), in near_index_'s order.
+  void near_values(const RowKernel& kernel, std::vector<double>& re, std::vector<double>& im) const;
+
   Eigen::ArrayXXd rho1_re_, rho1_im_, rho2_re_, rho2_im_, pole_;  // 0 at the near pairs
   // The near pairs, by their number of Taylor terms, most first: their index in out, delta,
   // and near_count_[n] = how many have more than n terms (a prefix).
