@@ -130,7 +130,7 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   const RunSpec& run = ctx.run;
   const DesignAnalysis& d = *run.design;
   const BladeRow tuned = build_tuned_row(run);
-  AeroSource aero = AeroSource::whitehead(run.geometry, run.aero);
+  AeroSource aero = aero_source(run);
   std::vector<Evaluation> history;
   std::string current = d.pattern == "best" ? "candidates" : d.shape.name();
   DesignOptions o = d.options;

@@ -1,7 +1,14 @@
 // [flutter]: the flutter search of the case's row over a k range (the façade's solve_flutter
 // through flutter_engine.hpp). Writes the flutter tables (flutter_tables.hpp) with
-// parameter = none, value = nan.
+// parameter = none, value = nan. With speed_of_sound also the matched point (the façade's
+// solve_matched_flutter): matched.csv, one row per flutter search of the iteration on M
+//   search,mach,V_F,k_F,residual    (V_F, k_F empty where a search found no flutter)
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include "analysis_registry.hpp"
+#include "bladerow/analysis.hpp"
 #include "case_schema.hpp"
 #include "flutter_tables.hpp"
 
@@ -9,7 +16,81 @@ namespace bladerow::cli {
 namespace {
 
 void read(Reader& r, const Scope& s, RunSpec& run, bool& ok) {
-  ok &= read_k_range_analysis(r, s, run.flutter);
+  std::vector<std::string> keys = k_range_keys();
+  keys.insert(keys.end(), {"speed_of_sound", "mach_max"});
+  r.check_keys(s, keys);
+  FlutterAnalysis a;
+  ok &= read_k_range(r, s, a.range);
+  if (s.find("speed_of_sound")) {
+    if (const auto v =
+            r.real(s, "speed_of_sound", false, rule::positive, "must be > 0 (a_inf / (b omega0))"))
+      a.speed_of_sound = *v;
+    else
+      ok = false;
+    if (run.statistics) {
+      r.error(s.find("speed_of_sound"), s.field("speed_of_sound"),
+              "the matched point is not a per-sample quantity of [statistics]");
+      ok = false;
+    }
+  }
+  if (s.find("mach_max")) {
+    if (const auto v = r.real(
+            s, "mach_max", false, [](double m) { return m > 0.0 && m < 1.0; },
+            "must satisfy 0 < mach_max < 1"))
+      a.mach_max = *v;
+    else
+      ok = false;
+    if (!s.find("speed_of_sound")) {
+      r.error(s.find("mach_max"), s.field("mach_max"),
+              "is a setting of the matched point: give speed_of_sound too");
+      ok = false;
+    }
+  }
+  run.flutter = a;
+}
+
+/// The matched point (speed_of_sound set): matched.csv and results.json's "matched".
+void run_matched(const AnalysisContext& ctx, JsonWriter& j) {
+  const FlutterAnalysis& f = *ctx.run.flutter;
+  ctx.progress.stage(stage_prefix(ctx.run) + "matched flutter point (iteration on M)");
+  Problem problem(ctx.row, aero_source(ctx.run));
+  problem.k_range.k_min = f.range.k_min;
+  problem.k_range.k_max = f.range.k_max;
+  problem.k_range.points = f.range.k_points;
+  problem.k_range.spacing = f.range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
+  AnalysisOptions options;
+  options.method = eigen_method(ctx.run.solver);
+  options.flutter.refine_all = false;
+  MatchedFlutterOptions mo;
+  mo.mach_max = f.mach_max;
+  const MatchedFlutterResult m = solve_matched_flutter(problem, *f.speed_of_sound, mo, options);
+  if (m.status == Status::InvalidInput) throw std::invalid_argument(m.message);
+  if (!m.IsSolutionUsable() && m.status != Status::NotConverged)
+    throw std::runtime_error(m.message);
+  CsvWriter csv(ctx.dir + "/matched.csv", {"search", "mach", "V_F", "k_F", "residual"});
+  for (std::size_t i = 0; i < m.searches.size(); ++i) {
+    const MatchedSearch& s = m.searches[i];
+    csv.add(static_cast<int>(i + 1)).add(s.mach).add(s.flutter_speed);
+    if (s.flutter_speed)
+      csv.add(s.k).add(s.residual);
+    else
+      csv.add_absent().add_absent();
+    csv.end_row();
+  }
+  csv.close();
+  j.begin_object("matched");
+  j.value("speed_of_sound", m.speed_of_sound).value("mach_max", mo.mach_max);
+  j.value("tolerance", mo.tolerance);
+  j.value("rule",
+          "V_F(M) = M a_inf, |V_F - M a_inf| <= tolerance M a_inf (secant steps, then "
+          "Illinois regula falsi on the bracket; bladerow/analysis.hpp)");
+  j.value("status", ToString(m.status)).value("matched", m.matched);
+  j.value("jump", m.jump);
+  if (m.matched || m.jump) j.value("mach", m.mach).value("V_F", m.flutter_speed).value("k_F", m.k);
+  if (m.jump) j.value("V_F_below", m.speed_below);
+  j.value("searches", static_cast<int>(m.searches.size())).value("message", m.message);
+  j.value("table", "matched.csv").value("seconds", m.seconds);
+  j.end_object();
 }
 
 std::string run(const AnalysisContext& ctx, JsonWriter& j) {
@@ -26,12 +107,14 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   j.value("solver", s.path).value("blocks", s.groups);
   j.value("search", FlutterEngine::backend_name());
   tables_json(j, flutter_table_names());
+  if (ctx.run.flutter->speed_of_sound) run_matched(ctx, j);
   j.end_object();
   return "";
 }
 
 double units(const RunSpec& run) {
-  return 1.5 * run.flutter->range.k_points;
+  // The matched point: about 8 searches.
+  return 1.5 * run.flutter->range.k_points * (run.flutter->speed_of_sound ? 9.0 : 1.0);
 }
 
 bool present(const RunSpec& run) {

@@ -194,7 +194,7 @@ StudySpec study_spec(const RunSpec& run) {
   const StatisticsAnalysis& a = *run.statistics;
   StudySpec s;
   s.tuned = build_tuned_row(run);
-  s.aero = AeroSource::whitehead(run.geometry, run.aero);
+  s.aero = aero_source(run);
   s.model = a.model;
   s.levels = a.levels;
   s.samples = a.samples;

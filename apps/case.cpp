@@ -86,6 +86,16 @@ const std::vector<std::string>& sweep_parameter_names() {
   return names;
 }
 
+std::string ToString(AeroTheory theory) {
+  return theory == AeroTheory::Subsonic ? "subsonic" : "incompressible";
+}
+
+AeroSource aero_source(const RunSpec& run) {
+  if (run.theory == AeroTheory::Subsonic)
+    return AeroSource::subsonic(run.geometry, run.mach, run.aero);
+  return AeroSource::whitehead(run.geometry, run.aero);
+}
+
 BladeRow build_row(const RunSpec& run, const BladeProperties& tuned_blade) {
   BladeRow row = make_tuned_row(run.blades, tuned_blade, run.dof);
   row.omega0 = run.omega0;

@@ -14,6 +14,7 @@
 #include "arrangement_schema.hpp"
 #include "bladerow/aero/cascade_geometry.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "bladerow/aero_source.hpp"
 #include "bladerow/fast/solver_choice.hpp"
 #include "bladerow/method.hpp"
 #include "bladerow/structure/blade_properties.hpp"
@@ -73,9 +74,12 @@ struct RootLocusAnalysis {
   KRange range;
 };
 
-/// `flutter`: the flutter search of the case's row.
+/// `flutter`: the flutter search of the case's row; with speed_of_sound also the matched point
+/// (bladerow/analysis.hpp solve_matched_flutter: the M at which V_F(M) = M a_inf).
 struct FlutterAnalysis {
   KRange range;
+  std::optional<double> speed_of_sound;  ///< a_inf / (b omega0), > 0
+  double mach_max = 0.9;                 ///< the matched iteration's upper M, in (0, 1)
 };
 
 /// `response`: wake forced response in each engine order at one k (k-method).
@@ -117,6 +121,14 @@ struct Mistuning {
   std::string file;  ///< the CSV file (resolved path), if any
 };
 
+/// `[aero] theory`: "incompressible" (Whitehead, aero/whitehead.hpp) or "subsonic"
+/// (aero/subsonic_cascade.hpp). Default: incompressible when mach = 0 (or absent), subsonic for
+/// 0 < mach < 1; "incompressible" with mach > 0 is an error (case_schema.cpp), "subsonic" with
+/// mach = 0 runs the subsonic code at M = 0 (equal to Whitehead to ~1e-15).
+enum class AeroTheory { Incompressible, Subsonic };
+/// "incompressible", "subsonic".
+std::string ToString(AeroTheory theory);
+
 /// One fully resolved row to run: the base case, or base + one variant.
 struct RunSpec {
   std::string name;   ///< "" for the base case (results at the top of the directory)
@@ -130,6 +142,8 @@ struct RunSpec {
   BladeProperties blade;  ///< the tuned blade
   std::vector<Mistuning> mistuning;
   AeroOptions aero;
+  double mach = 0.0;  ///< [aero] mach = V / a_inf along the chords, 0 <= mach < 1
+  AeroTheory theory = AeroTheory::Incompressible;
   Method solver = Method::Automatic;  ///< solver.method (SolverSpec)
   SolverSpec solver_spec;             ///< solver.method as given, the limits
 
@@ -155,6 +169,10 @@ struct Case {
   std::vector<RunSpec> runs;  ///< the base case alone, or one per variant
   bool has_variants = false;
 };
+
+/// The façade's aerodynamic source of the run's theory: AeroSource::whitehead(geometry, aero)
+/// or AeroSource::subsonic(geometry, mach, aero).
+AeroSource aero_source(const RunSpec& run);
 
 /// The row of a run: tuned blade x N, then every mistuning in order (validated by the library).
 BladeRow build_row(const RunSpec& run);

@@ -10,6 +10,7 @@
 #include "blade_csv.hpp"
 #include "bladerow/aero/admissible_domain.hpp"
 #include "bladerow/structure/admissible_structure.hpp"
+#include "compressible.hpp"
 
 namespace bladerow::cli {
 namespace {
@@ -104,17 +105,6 @@ void read_blade(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   const Found at = s.find(c.field);  // an optional field left out has an admissible default
   r.error(at ? at : root.find("blade"), s.field(c.field), c.message);
   ok = false;
-}
-
-void read_aero(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
-  const Scope aero = r.child(root, "aero");
-  r.check_keys(aero, {"terms"});
-  if (aero.find("terms")) {
-    if (const auto t = r.integer(aero, "terms", false, 0, AeroDomain::terms_max))
-      run.aero.terms = static_cast<int>(*t);
-    else
-      ok = false;
-  }
 }
 
 void read_solver(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
@@ -245,6 +235,7 @@ void check_aero_domain_of(Reader& r, const Scope& root, const RunSpec& run) {
 void check_rows(Reader& r, const Scope& root, const RunSpec& run, bool ok) {
   if (!ok) return;  // the row is incomplete: its own errors say why
   check_aero_domain_of(r, root, run);
+  check_subsonic_run(r, root, run);
   const Found blade_table = root.find("blade");
   const Found mistuning_table = root.find("mistuning");
   const Found where = mistuning_table ? mistuning_table : blade_table;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/aero/whitehead.hpp"
 #include "bladerow/analysis.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
@@ -49,8 +50,21 @@ std::string FlutterEngine::eigen_solver_name(Method method, const BladeRow& row)
 // ---- the library's tracked root locus and flutter search -----------------------------------
 
 struct FlutterEngine::Impl {
-  Impl(const CascadeGeometry& g, int n, double a, const AeroOptions& o, Method m)
-      : geometry(g), blades(n), axis(a), aero_options(o), cache(g, n, a, o), method(m) {}
+  Impl(const CascadeGeometry& g, int n, double a, const AeroOptions& o, Method m,
+       std::optional<double> mach)
+      : geometry(g),
+        blades(n),
+        axis(a),
+        aero_options(o),
+        cache(mach ? AeroCache(subsonic_aero(g, n, a, *mach, subsonic_options(o)))
+                   : AeroCache(g, n, a, o)),
+        method(m),
+        subsonic(mach.has_value()) {}
+  static SubsonicOptions subsonic_options(const AeroOptions& o) {
+    SubsonicOptions s;
+    s.terms = o.terms;
+    return s;
+  }
   CascadeGeometry geometry;
   int blades;
   double axis;
@@ -64,8 +78,18 @@ struct FlutterEngine::Impl {
   double interpolant_seconds = 0.0;
   std::shared_ptr<double> interpolated_seconds = std::make_shared<double>(0.0);
   Method method;
+  bool subsonic;  ///< the direct subsonic tables of `cache` for every range
+  std::optional<AeroSource> subsonic_source;
 
   AeroSource& range_source(const KRange& range) {
+    if (subsonic) {
+      if (!subsonic_source) {
+        AeroCache* tables = &cache;
+        subsonic_source = AeroSource::tables([tables](double k) { return tables->table(k); },
+                                             "subsonic (direct tables)");
+      }
+      return *subsonic_source;
+    }
     const std::pair<double, double> key{range.k_min, range.k_max};
     auto it = interpolated.find(key);
     if (it == interpolated.end()) {
@@ -101,8 +125,10 @@ std::string FlutterEngine::backend_description() {
 }
 
 FlutterEngine::FlutterEngine(const CascadeGeometry& geometry, int blades, double reference_axis,
-                             const AeroOptions& options, Method method)
-    : impl_(std::make_unique<Impl>(geometry, blades, reference_axis, options, method)) {}
+                             const AeroOptions& options, Method method,
+                             std::optional<double> subsonic_mach)
+    : impl_(std::make_unique<Impl>(geometry, blades, reference_axis, options, method,
+                                   subsonic_mach)) {}
 FlutterEngine::~FlutterEngine() = default;
 
 const AeroTable& FlutterEngine::table(double k) {

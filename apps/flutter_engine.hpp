@@ -11,6 +11,7 @@
 // the library's own (RootLocus, FlutterSummary): the analyses write their tables from them.
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,12 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 class FlutterEngine {
  public:
   /// Tables about `reference_axis` (the solvers move them exactly to each blade's axis).
+  /// subsonic_mach set: the subsonic theory at that M (aero/subsonic_source.hpp), every table
+  /// computed directly and kept, one cache for every analysis and k range (no interpolant in
+  /// k: the acoustic resonances put square-root cusps in k inside a range; aero_source.hpp).
   FlutterEngine(const CascadeGeometry& geometry, int blades, double reference_axis,
-                const AeroOptions& options, Method method);
+                const AeroOptions& options, Method method,
+                std::optional<double> subsonic_mach = std::nullopt);
   ~FlutterEngine();
   FlutterEngine(const FlutterEngine&) = delete;
   FlutterEngine& operator=(const FlutterEngine&) = delete;

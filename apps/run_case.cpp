@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "analysis_registry.hpp"
+#include "compressible.hpp"
 #include "csv_writer.hpp"
 #include "flutter_engine.hpp"
 
@@ -94,12 +95,24 @@ void solver_json(JsonWriter& j, const RunSpec& run, const BladeRow& row,
 
 void aero_json(JsonWriter& j, const RunSpec& run, const FlutterEngine& engine) {
   j.begin_object("aero");
-  j.value("theory", "Whitehead (1960) incompressible flat-plate cascade (aero/whitehead.hpp)");
+  const bool subsonic = run.theory == AeroTheory::Subsonic;
+  if (!subsonic) {
+    j.value("theory", "Whitehead (1960) incompressible flat-plate cascade (aero/whitehead.hpp)");
+  } else {
+    j.value("theory",
+            "subsonic compressible flat-plate cascade, linear theory of Smith (1972) "
+            "(aero/subsonic_cascade.hpp, docs/compressible.md)");
+  }
+  j.value("model", ToString(run.theory)).value("mach", run.mach);
   j.value("terms", run.aero.terms).value("reference_axis", run.blade.a);
   j.value("tables_computed", engine.aero_evaluations()).value("seconds", engine.aero_seconds());
   j.value("k_interpolation",
-          "root loci, flutter searches and sweeps: Chebyshev interpolant in ln k per k range, "
-          "relative error <= 1e-10 (aero/aero_interpolant.hpp); [modes] and [response]: direct");
+          subsonic ? "none: every table computed directly at its k and kept (the acoustic "
+                     "resonances put square-root cusps in k inside a range; aero_source.hpp)"
+                   : "root loci, flutter searches and sweeps: Chebyshev interpolant in ln k per "
+                     "k range, relative error <= 1e-10 (aero/aero_interpolant.hpp); [modes] and "
+                     "[response]: direct");
+  if (subsonic) acoustic_resonances_json(j, run);
   j.end_object();
 }
 
@@ -123,7 +136,9 @@ void run_one(const Case& c, const RunSpec& run, const std::string& dir, Progress
   const auto t0 = Clock::now();
   // A study's blades.csv is its tuned row (the samples are in sample_blades.csv).
   const BladeRow row = run.statistics ? build_tuned_row(run) : build_row(run);
-  FlutterEngine engine(run.geometry, run.blades, run.blade.a, run.aero, run.solver);
+  FlutterEngine engine(
+      run.geometry, run.blades, run.blade.a, run.aero, run.solver,
+      run.theory == AeroTheory::Subsonic ? std::optional<double>(run.mach) : std::nullopt);
   write_blades(dir, row);
 
   j.begin_object();

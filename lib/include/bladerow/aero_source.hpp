@@ -10,6 +10,13 @@
 //    ln k over the search range (aero/aero_interpolant.hpp, relative error <= 1e-10), built
 //    once per (N, axis, range) and kept with its tables: exactly what
 //    find_flutter(row, geometry, ...) does, but shared by later searches of the same range.
+//  * subsonic(geometry, M): the subsonic compressible cascade, 0 <= M < 1 (M = V / a_inf along
+//    the chords; aero/subsonic_cascade.hpp, docs/compressible.md), same tables and conventions.
+//    Every analysis computes each k directly (kept per k), the flutter search too: no
+//    interpolant in k, because at M > 0 each beta_r meets an acoustic resonance at the k where
+//    beta_r = beta_pm(k) (mod 2 pi; beta_pm is proportional to k) and the coefficients have a
+//    square-root cusp in k there, which a Chebyshev interpolant in ln k would not resolve. A k
+//    whose beta_r lies on a resonance (within 1e-9 rad) is an InvalidInput naming beta.
 //  * tables(fn): a user's source (CFD, measurements, a synthetic table): fn(k) must return N
 //    entries (the layers reject another size); used as it is for every analysis, kept per k.
 //
@@ -35,13 +42,21 @@ class AeroSource {
   /// No source: every analysis returns Status::InvalidInput ("problem.aero").
   AeroSource();
   static AeroSource whitehead(const CascadeGeometry& geometry, const AeroOptions& options = {});
+  /// Throws std::invalid_argument naming `mach` unless 0 <= mach < 1 (no supersonic theory).
+  /// options.terms: the pressure modes of the reference blade, as for Whitehead (0: default).
+  static AeroSource subsonic(const CascadeGeometry& geometry, double mach,
+                             const AeroOptions& options = {});
   /// Throws std::invalid_argument when fn is empty.
   static AeroSource tables(AeroTableFn fn, std::string name = "user tables");
 
-  /// "whitehead", the user's name, or "none".
+  /// "whitehead", "subsonic", the user's name, or "none".
   std::string name() const;
-  /// The geometry of a Whitehead source (nullopt for user tables / none).
+  /// The geometry of a Whitehead or subsonic source (nullopt for user tables / none).
   std::optional<CascadeGeometry> geometry() const;
+  /// The Mach number: 0 for Whitehead, M for subsonic (nullopt for user tables / none).
+  std::optional<double> mach() const;
+  /// The source's AeroOptions (Whitehead and subsonic; defaults otherwise).
+  AeroOptions options() const;
   bool empty() const { return state_ == nullptr; }
 
   /// The table at k for a row of `blades` blades with blade 0's axis `axis` (Whitehead: about

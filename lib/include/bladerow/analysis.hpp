@@ -83,6 +83,49 @@ struct SweepResult : Summary {
 /// The flutter search over problem.k_range (low speed k_max to high speed k_min).
 FlutterResult solve_flutter(Problem& problem, const AnalysisOptions& options = {});
 
+/// One flutter search of a matched-point iteration: V_F(M) (nullopt: no flutter in the range).
+struct MatchedSearch {
+  double mach = 0.0;
+  std::optional<double> flutter_speed;  ///< V_F / (b omega0)
+  double k = 0.0;                       ///< k_F (0 without flutter)
+  double residual = 0.0;                ///< V_F - M a_inf (inf without flutter)
+};
+
+struct MatchedFlutterResult : Summary {
+  /// A matched point was found: V_F(mach) = mach * a_inf within options.tolerance.
+  bool matched = false;
+  double mach = 0.0;            ///< the matched M (a jump: its upper end; else 0)
+  double flutter_speed = 0.0;   ///< V_F / (b omega0) at `mach` (0 when neither)
+  double k = 0.0;               ///< k_F at `mach`
+  double speed_of_sound = 0.0;  ///< a_inf / (b omega0), as given
+  /// No matched point because V_F(M) jumps (the critical crossing changes branch): V_F - M a_inf
+  /// > 0 just below `mach` (V_F = speed_below) and < 0 at `mach` (V_F = flutter_speed), the
+  /// jump located to 1e-4 in M. Flutter at the row's own speed starts at `mach`. Converged.
+  bool jump = false;
+  double speed_below = 0.0;             ///< V_F / (b omega0) just below a jump
+  std::vector<MatchedSearch> searches;  ///< every search, in the order run
+  FlutterResult flutter;                ///< the search at `mach` (the last one run otherwise)
+};
+
+/// Matched-point flutter (issue 16): the Mach number M at which the row flutters at its own
+/// flow speed, V_F(M) = M a_inf, with a_inf = speed_of_sound = a_inf / (b omega0) (> 0) in the
+/// units of V_F. problem.aero must be a Whitehead or subsonic source (its geometry and options
+/// are used); each search runs solve_flutter on problem.row and problem.k_range with
+/// AeroSource::whitehead at M = 0 and AeroSource::subsonic at M > 0.
+/// Iteration on g(M) = V_F(M) - M a_inf: g(0) = V_F(0) > 0; M_1 = V_F(0) / a_inf (the matched
+/// point if V_F did not depend on M), then secant steps (expanded by 1.5, capped at mach_max)
+/// until g changes sign, then the Illinois variant of regula falsi on the bracket (superlinear,
+/// the bracket kept, a bisection after two steps that did not halve it). A search without flutter
+/// counts as g = +inf (V_F above the range's speeds). Converged: matched = true,
+/// |g| <= tolerance M a_inf; or jump = true (V_F(M) jumps across the sign change: the bracket
+/// is below 1e-4 in M and its secant slope above 1e4 a_inf); or neither: g > 0 up to mach_max
+/// (no matched flutter below mach_max; the message says so). NotConverged: max_searches
+/// reached. A failed search (InvalidInput, e.g. a beta_r on an acoustic resonance) is returned
+/// as its status.
+MatchedFlutterResult solve_matched_flutter(Problem& problem, double speed_of_sound,
+                                           const MatchedFlutterOptions& matched = {},
+                                           const AnalysisOptions& options = {});
+
 /// Every eigenvalue gamma and mode of the row at reduced frequency k (> 0).
 ModesResult solve_all_modes(Problem& problem, double k, const AnalysisOptions& options = {});
 

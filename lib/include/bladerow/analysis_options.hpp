@@ -38,4 +38,11 @@ struct AnalysisOptions {
   IterativeOptions iterative;    ///< modes and responses on the iterative paths
 };
 
+/// solve_matched_flutter (analysis.hpp): the iteration on the Mach number M.
+struct MatchedFlutterOptions {
+  double mach_max = 0.9;    ///< upper end of the search in M, in (0, 1)
+  double tolerance = 1e-6;  ///< converged when |V_F(M) - M a_inf| <= tolerance * M a_inf, > 0
+  int max_searches = 40;    ///< flutter searches at most (M = 0 included), >= 3
+};
+
 }  // namespace bladerow

@@ -1,16 +1,20 @@
 #include "bladerow/aero_source.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/flutter/aero_cache.hpp"
+#include "facade/checks.hpp"
 
 namespace bladerow {
 namespace detail {
 
 struct AeroSourceState {
   std::string name;
-  std::optional<CascadeGeometry> geometry;  // Whitehead
+  std::optional<CascadeGeometry> geometry;  // Whitehead, subsonic
+  std::optional<double> mach;               // subsonic
   AeroOptions options;
   AeroTableFn user;  // user tables
 
@@ -38,6 +42,18 @@ AeroSource AeroSource::whitehead(const CascadeGeometry& geometry, const AeroOpti
   return s;
 }
 
+AeroSource AeroSource::subsonic(const CascadeGeometry& geometry, double mach,
+                                const AeroOptions& options) {
+  if (!std::isfinite(mach) || mach < 0.0 || mach >= 1.0) {
+    throw std::invalid_argument("AeroSource::subsonic: mach = " + detail::number(mach) +
+                                " is outside the subsonic range [0, 1) (no supersonic theory)");
+  }
+  AeroSource s = whitehead(geometry, options);
+  s.state_->name = "subsonic";
+  s.state_->mach = mach;
+  return s;
+}
+
 AeroSource AeroSource::tables(AeroTableFn fn, std::string name) {
   if (!fn) throw std::invalid_argument("AeroSource::tables: the table function is empty");
   AeroSource s;
@@ -55,6 +71,15 @@ std::optional<CascadeGeometry> AeroSource::geometry() const {
   return state_ ? state_->geometry : std::nullopt;
 }
 
+std::optional<double> AeroSource::mach() const {
+  if (!state_ || !state_->geometry) return std::nullopt;
+  return state_->mach.value_or(0.0);
+}
+
+AeroOptions AeroSource::options() const {
+  return state_ ? state_->options : AeroOptions{};
+}
+
 namespace {
 detail::AeroSourceState& require(const std::shared_ptr<detail::AeroSourceState>& s) {
   if (!s) throw std::invalid_argument("problem.aero: no aerodynamic source (AeroSource is empty)");
@@ -67,7 +92,11 @@ AeroCache& AeroSource::direct_cache(int blades, double axis) {
   const detail::AeroSourceState::Key key{blades, axis, 0.0, 0.0};
   if (!s.direct || !(s.direct_key == key)) {
     s.direct.reset();
-    if (s.geometry) {
+    if (s.mach) {
+      SubsonicOptions o;
+      o.terms = s.options.terms;
+      s.direct.emplace(subsonic_aero(*s.geometry, blades, axis, *s.mach, o));
+    } else if (s.geometry) {
       s.geometry->validate();
       s.direct.emplace(*s.geometry, blades, axis, s.options);
     } else {
@@ -84,7 +113,8 @@ const AeroTable& AeroSource::table(int blades, double axis, double k) {
 
 AeroCache& AeroSource::flutter_tables(int blades, double axis, double k_min, double k_max) {
   detail::AeroSourceState& s = require(state_);
-  if (!s.geometry) return direct_cache(blades, axis);  // user tables: one cache for all
+  // User tables: one cache for all; subsonic: direct tables (aero_source.hpp: no interpolant).
+  if (!s.geometry || s.mach) return direct_cache(blades, axis);
   const detail::AeroSourceState::Key key{blades, axis, k_min, k_max};
   if (!s.flutter || !(s.flutter_key == key)) {
     s.flutter.reset();

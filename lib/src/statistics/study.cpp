@@ -67,7 +67,8 @@ AeroTableFn flutter_source(StudySpec& spec) {
   const FlutterRange& r = spec.flutter->range;
   const int n = spec.tuned.size();
   const double axis = spec.tuned.blades.front().a;
-  if (const std::optional<CascadeGeometry> g = spec.aero.geometry()) {
+  const std::optional<CascadeGeometry> g = spec.aero.geometry();
+  if (g && spec.aero.name() == "whitehead") {
     // The façade's interpolant (AeroSource::flutter_tables builds the same one); its
     // evaluation is const, so the samples share it without a lock.
     return interpolated_whitehead_aero(*g, n, axis, r.k_min, r.k_max);
