@@ -118,10 +118,11 @@ struct MatchedFlutterResult : Summary {
 /// the bracket kept, a bisection after two steps that did not halve it). A search without flutter
 /// counts as g = +inf (V_F above the range's speeds). Converged: matched = true,
 /// |g| <= tolerance M a_inf; or jump = true (V_F(M) jumps across the sign change: the bracket
-/// is below 1e-4 in M and its secant slope above 1e4 a_inf); or neither: g > 0 up to mach_max
-/// (no matched flutter below mach_max; the message says so). NotConverged: max_searches
-/// reached. A failed search (InvalidInput, e.g. a beta_r on an acoustic resonance) is returned
-/// as its status.
+/// is below 1e-4 in M and its secant slope above 1e4 a_inf); or neither: g > 0 at M = 0, at
+/// mach_max and at mach_max j/8, j = 1 .. 7 (V_F(M) need not be monotone: that grid is searched
+/// before concluding; a narrower window of flutter between the M searched is not excluded).
+/// NotConverged: max_searches reached. A failed search (InvalidInput, e.g. a beta_r on an acoustic
+/// resonance) is returned as its status.
 MatchedFlutterResult solve_matched_flutter(Problem& problem, double speed_of_sound,
                                            const MatchedFlutterOptions& matched = {},
                                            const AnalysisOptions& options = {});

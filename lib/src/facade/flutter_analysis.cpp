@@ -206,6 +206,40 @@ void refine_matched(MatchedRun& run, End lo, End hi, int budget) {
   run.out.message = "no matched point to tolerance within max_searches";
 }
 
+/// g > 0 at M = 0 and at mach_max: V_F(M) need not be monotone (another crossing may become
+/// critical in between), so the grid M_j = mach_max j / 8, j = 1 .. 7, is searched for a sign
+/// change before concluding that there is no matched point below mach_max.
+void scan_matched(MatchedRun& run, const MatchedFlutterOptions& o, int used) {
+  constexpr int kScan = 8;
+  const MatchedSearch& first = run.out.searches.front();
+  End prev{first.mach, first.residual, first.residual + first.mach * run.a_inf};
+  for (int j = 1; j < kScan; ++j, ++used) {
+    if (used >= o.max_searches) {
+      run.out.status = Status::NotConverged;
+      run.out.message = "max_searches reached while scanning M for a sign change";
+      return;
+    }
+    const double m = o.mach_max * j / kScan;
+    double g = 0.0;
+    if (!run.search(m, g)) return;
+    if (run.converged(m, g)) {
+      run.out.status = Status::Converged;
+      run.out.matched = true;
+      run.out.mach = m;
+      return;
+    }
+    if (g <= 0.0) {
+      refine_matched(run, prev, {m, g, g + m * run.a_inf}, o.max_searches - used - 1);
+      return;
+    }
+    prev = {m, g, g + m * run.a_inf};
+  }
+  run.out.status = Status::Converged;
+  run.out.message = "no matched flutter point below mach_max = " + detail::number(o.mach_max) +
+                    ": V_F(M) > M a_inf at M = 0, mach_max and mach_max j/8 (j = 1 .. 7); a "
+                    "narrower window of flutter between these M is not excluded";
+}
+
 /// From M = 0 upwards until g changes sign (secant steps, expanded, capped at mach_max), then
 /// refine_matched. Returns with out's status set.
 void match(MatchedRun& run, const MatchedFlutterOptions& o) {
@@ -233,9 +267,7 @@ void match(MatchedRun& run, const MatchedFlutterOptions& o) {
       return;
     }
     if (m1 >= o.mach_max) {
-      run.out.status = Status::Converged;
-      run.out.message = "no matched flutter point below mach_max = " + detail::number(o.mach_max) +
-                        ": V_F(M) > M a_inf at every M searched";
+      scan_matched(run, o, n + 1);
       return;
     }
     // Secant through the last two (both g > 0), expanded so that the next step overshoots.
