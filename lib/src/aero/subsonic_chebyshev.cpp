@@ -78,30 +78,30 @@ ChebSeries ChebSeries::integral(double t0) const {
 
 namespace bladerow::detail {
 
-std::vector<double> PanelSeries::nodes(int panels, int n, double L) {
+std::vector<double> PanelSeries::nodes(const std::vector<int>& counts, double L) {
+  const int panels = static_cast<int>(counts.size());
   if (panels < 1 || panels % 2 == 0) throw std::invalid_argument("PanelSeries: odd panels");
   const double h = L / panels;
-  const std::vector<double> local = ChebSeries::nodes(n, h);
   std::vector<double> t;
-  t.reserve(static_cast<std::size_t>(panels) * n);
   for (int p = 0; p < panels; ++p) {
     const double centre = -L + h * (2 * p + 1);
-    for (double u : local) t.push_back(centre + u);
+    for (double u : ChebSeries::nodes(counts[p], h)) t.push_back(centre + u);
   }
   return t;
 }
 
-PanelSeries::PanelSeries(const std::vector<cdouble>& values, int panels, double L)
-    : L_(L), h_(L / panels) {
-  if (panels < 1 || values.size() % panels != 0) {
-    throw std::invalid_argument("PanelSeries: values must be panels x n");
-  }
-  const std::size_t n = values.size() / panels;
-  for (int p = 0; p < panels; ++p) {
-    const std::vector<cdouble> v(values.begin() + p * n, values.begin() + (p + 1) * n);
+PanelSeries::PanelSeries(const std::vector<cdouble>& values, const std::vector<int>& counts,
+                         double L)
+    : L_(L), h_(L / static_cast<double>(counts.size())) {
+  std::size_t at = 0;
+  for (int n : counts) {
+    if (at + n > values.size()) throw std::invalid_argument("PanelSeries: too few values");
+    const std::vector<cdouble> v(values.begin() + at, values.begin() + at + n);
     series_.emplace_back(v, h_);
+    at += n;
   }
-  offset_.assign(panels, cdouble(0.0));
+  if (at != values.size()) throw std::invalid_argument("PanelSeries: too many values");
+  offset_.assign(counts.size(), cdouble(0.0));
 }
 
 cdouble PanelSeries::operator()(double t) const {

@@ -34,7 +34,8 @@ class ChebSeries {
 namespace bladerow::detail {
 
 /// A piecewise Chebyshev series on [-L, L]: `panels` equal panels (odd, so that t = 0 is the
-/// middle of the central panel and never a node), each with its own n-point series (n even).
+/// middle of the central panel and never a node), each with its own series (an even number of
+/// nodes, per panel).
 /// For the other blades' kernel of the subsonic cascade (subsonic_system.cpp), whose nearest
 /// singularities lie a distance Y off the real axis: one series on [-2, 2] needs ~36/ln(rho)
 /// terms (rho the Bernstein parameter of the whole interval, close to 1 for small Y), a panel of
@@ -42,10 +43,12 @@ namespace bladerow::detail {
 class PanelSeries {
  public:
   PanelSeries() = default;
-  /// The nodes, panel after panel (panel p on [-L + 2 h p, -L + 2 h (p + 1)], h = L / panels).
-  static std::vector<double> nodes(int panels, int n, double L);
-  /// Interpolant of the values at nodes(panels, n, L).
-  PanelSeries(const std::vector<std::complex<double>>& values, int panels, double L);
+  /// The nodes, panel after panel (panel p on [-L + 2 h p, -L + 2 h (p + 1)], h = L / panels,
+  /// panels = counts.size(), odd), counts[p] (even, >= 2) on panel p.
+  static std::vector<double> nodes(const std::vector<int>& counts, double L);
+  /// Interpolant of the values at nodes(counts, L).
+  PanelSeries(const std::vector<std::complex<double>>& values, const std::vector<int>& counts,
+              double L);
 
   std::complex<double> operator()(double t) const;
   /// The continuous antiderivative that vanishes at t = -L.

@@ -103,7 +103,7 @@ const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
   thread_local KernelNodes m;
   if (m.k == f.k && m.mach == f.mach && m.s == f.s && m.stagger == f.stagger) return m;
   m.layout = other_blades_layout(f);
-  m.t = PanelSeries::nodes(m.layout.panels, m.layout.nodes, 2.0);
+  m.t = PanelSeries::nodes(m.layout.nodes, 2.0);
   const std::size_t n = m.t.size();
   m.iso.resize(n);
   m.phase.resize(n);
@@ -136,8 +136,8 @@ Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& is
     vals[j] = row(kn.t[j]) - kn.iso[j];
     gvals[j] = kn.phase[j] * vals[j];
   }
-  const PanelSeries rho_oth = PanelSeries(vals, kn.layout.panels, L).integral();
-  const PanelSeries G_oth = PanelSeries(gvals, kn.layout.panels, L).integral();
+  const PanelSeries rho_oth = PanelSeries(vals, kn.layout.nodes, L).integral();
+  const PanelSeries G_oth = PanelSeries(gvals, kn.layout.nodes, L).integral();
   const cdouble psi2 = row.upstream_tail();
   const cdouble psi_const =
       psi2 - iso.Atil(-2.0) * std::log(2.0) + iso.Calli(-2.0) - iso.Giso(-2.0) - G_oth(-2.0);
@@ -173,27 +173,27 @@ Eigen::VectorXd log_weights(int M, double theta_t) {
 
 PanelLayout other_blades_layout(const SubsonicFrame& f) {
   // Panels of half-width h <= 0.8 Y, Y = B s cos(xi) the neighbours' distance from the chord
-  // line; per panel 32 / ln(rho) + 2.5 (kappa + khat) h + 8 nodes, rho the smallest Bernstein
-  // parameter of the singularities X_n +- i Y_n (blades n = +-1 .. +-8) over the panels, so the
-  // truncation error of each panel's series is below ~e^{-32} ~ 1e-14 of the kernel's size.
-  const double L = 2.0, X = f.s * std::sin(std::abs(f.stagger)),
-               Y = f.B * f.s * std::cos(f.stagger);
+  // line; on panel p, 32 / ln(rho_p) + 2.5 (kappa + khat) h + 8 nodes, rho_p the smallest
+  // Bernstein parameter of the singularities X_n +- i Y_n (blades n = +-1 .. +-8) for that
+  // panel, so the truncation error of each panel's series is below ~e^{-32} ~ 1e-14 of the
+  // kernel's size there.
+  const double L = 2.0, X = f.s * std::sin(std::abs(f.stagger));
+  const double Y = f.B * f.s * std::cos(f.stagger);
   int panels = static_cast<int>(std::ceil(L / (0.8 * Y)));
   panels = std::clamp(panels + (panels + 1) % 2, 1, 41);
   const double h = L / panels;
-  double rho = std::numeric_limits<double>::infinity();
+  PanelLayout out;
   for (int p = 0; p < panels; ++p) {
     const double centre = -L + h * (2 * p + 1);
+    double rho = std::numeric_limits<double>::infinity();
     for (int m = 1; m <= 8; ++m) {
       rho = std::min(rho, bernstein_rho(m * X - centre, m * Y, h));
       rho = std::min(rho, bernstein_rho(-m * X - centre, m * Y, h));
     }
+    const double n = 32.0 / std::log(rho) + 2.5 * (f.kappa + f.khat) * h + 8.0;
+    int count = static_cast<int>(std::ceil(std::min(n, 512.0)));
+    out.nodes.push_back(count + count % 2);
   }
-  const double n = 32.0 / std::log(rho) + 2.5 * (f.kappa + f.khat) * h + 8.0;
-  PanelLayout out;
-  out.panels = panels;
-  out.nodes = static_cast<int>(std::ceil(std::min(n, 512.0)));
-  out.nodes += out.nodes % 2;
   return out;
 }
 

@@ -11,6 +11,8 @@
 //               (log_weights), the rest by the midpoint rule in theta;
 //   V[p~]     = int p~(x') nu(x') dx', nu(x') = e^{i khat x'} Psi(-1 - x'),
 //               Psi(T) = int_{-inf}^{T} e^{i khat t} r(t) dt.
+#include <vector>
+
 #include <Eigen/Dense>
 
 #include "aero/cascade_phase.hpp"
@@ -33,8 +35,7 @@ CanonicalForces subsonic_forces(const SubsonicFrame& frame, const IsolatedDiffer
 
 /// The piecewise Chebyshev layout (PanelSeries) of the other blades' smooth kernel on [-2, 2].
 struct PanelLayout {
-  int panels = 1;  ///< odd
-  int nodes = 2;   ///< per panel, even
+  std::vector<int> nodes;  ///< per panel (an odd number of panels), each even
 };
 PanelLayout other_blades_layout(const SubsonicFrame& frame);
 
