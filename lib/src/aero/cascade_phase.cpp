@@ -209,29 +209,35 @@ CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta) co
   return out;
 }
 
-std::vector<CascadePhase> row_phases(const CollocationGrid& grid, double gap_semichords,
-                                     double stagger, int blades, const UpstreamRule& rule) {
-  std::vector<CascadePhase> phases;
-  phases.reserve(blades);
+void for_each_row_phase(const CollocationGrid& grid, double gap_semichords, double stagger,
+                        int blades, const UpstreamRule& rule,
+                        const std::function<void(int, const CascadePhase&)>& visit) {
   // Long near regions (rule.size() > kNearBlock): the blocked construction, no kept pairs.
   const bool keep_pairs = rule.size() <= kNearBlock;
   std::unique_ptr<CascadePairs> pairs;
   if (keep_pairs) {
     pairs = std::make_unique<CascadePairs>(grid, RowKernel(gap_semichords, stagger, 0.0), rule);
   }
-  for (int r = 0; r < blades; ++r) {
-    const double beta = 2.0 * kPi * r / blades;
-    if (2 * r > blades) {
-      phases.push_back(phases[blades - r].mirrored(grid, beta));
-      continue;
-    }
-    const RowKernel kernel(gap_semichords, stagger, beta);
-    if (keep_pairs) {
-      phases.emplace_back(grid, kernel, rule, *pairs);
-    } else {
-      phases.emplace_back(grid, kernel, rule);
+  for (int r = 0; 2 * r <= blades; ++r) {
+    const RowKernel kernel(gap_semichords, stagger, 2.0 * kPi * r / blades);
+    const CascadePhase phase =
+        keep_pairs ? CascadePhase(grid, kernel, rule, *pairs) : CascadePhase(grid, kernel, rule);
+    visit(r, phase);
+    if (r > 0 && 2 * r < blades) {
+      visit(blades - r, phase.mirrored(grid, 2.0 * kPi * (blades - r) / blades));
     }
   }
+}
+
+std::vector<CascadePhase> row_phases(const CollocationGrid& grid, double gap_semichords,
+                                     double stagger, int blades, const UpstreamRule& rule) {
+  std::vector<std::unique_ptr<CascadePhase>> slots(blades);
+  for_each_row_phase(
+      grid, gap_semichords, stagger, blades, rule,
+      [&](int r, const CascadePhase& phase) { slots[r] = std::make_unique<CascadePhase>(phase); });
+  std::vector<CascadePhase> phases;
+  phases.reserve(blades);
+  for (auto& slot : slots) phases.push_back(std::move(*slot));
   return phases;
 }
 

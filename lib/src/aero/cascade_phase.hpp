@@ -26,6 +26,7 @@
 // k-independent moments P_jm = sum_q z_jq e^{lambda_m (X - x_q)}, Q_jm likewise with mu_m.
 // V_j, P_jm, Q_jm and z_j belong to CascadePhase; u_iso, the tail and e^{i k x_i} w_i do not
 // depend on beta and belong to FrequencyTerms.
+#include <functional>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -116,7 +117,15 @@ class CascadePhase {
 };
 
 /// Every phase beta_r = 2 pi r / N of a row (r = 0 .. N - 1, gap in semichords, stagger in
-/// rad): r <= N/2 built, r > N/2 mirrored from N - r (CascadePhase::mirrored).
+/// rad), handed to visit(r, phase) one at a time: r <= N/2 built, N - r mirrored from it
+/// (CascadePhase::mirrored) right after. At most two phases are alive at once, so a table
+/// at one k allocates a few small blocks, not the whole row's phases (whose release and
+/// regrowth of the heap cost a third of the time, measured).
+void for_each_row_phase(const CollocationGrid& grid, double gap_semichords, double stagger,
+                        int blades, const UpstreamRule& rule,
+                        const std::function<void(int, const CascadePhase&)>& visit);
+
+/// All of them, in the order of r (an interpolant keeps them for every k).
 std::vector<CascadePhase> row_phases(const CollocationGrid& grid, double gap_semichords,
                                      double stagger, int blades, const UpstreamRule& rule);
 

@@ -65,12 +65,11 @@ std::vector<AeroCoefficients> cascade_coefficients_all(const CascadeGeometry& ge
   const detail::CollocationGrid& grid = detail::collocation_grid(M);
   const detail::UpstreamRule rule = detail::upstream_rule(s, geometry.stagger, k);
   const detail::FrequencyTerms& terms = frequency_terms(grid, rule, k);
-  std::vector<AeroCoefficients> out;
-  out.reserve(blades);
-  for (const detail::CascadePhase& phase :
-       detail::row_phases(grid, s, geometry.stagger, blades, rule)) {
-    out.push_back(detail::coefficients_from_forces(phase.forces(terms), k, elastic_axis));
-  }
+  std::vector<AeroCoefficients> out(blades);
+  detail::for_each_row_phase(
+      grid, s, geometry.stagger, blades, rule, [&](int r, const detail::CascadePhase& phase) {
+        out[r] = detail::coefficients_from_forces(phase.forces(terms), k, elastic_axis);
+      });
   return out;
 }
 
