@@ -16,6 +16,9 @@
 // roots of the degree-n polynomial p(gamma) = det(K^{-1}) det Z'(gamma), with
 //   p'/p = sum_j 1/(gamma - lambda_j) + trace(S^{-1} S'),  S' = -dK G + dZ G',
 //   G' = sum_j u_j w_j^T / (lambda_j - gamma)^2.
+// P is restricted to the r active DOFs (a row/column of dM or dK non-zero; exact, since dZ is
+// zero elsewhere): r = 2 of 2d = 4 for blades that differ only in omega_alpha (docs/arrangement.md
+// §2); r = 0 (equal blades) returns the current spectrum.
 // Start: first-order shifts lambda_j + w_j^T dZ(lambda_j) u_j (the dominant pole term of S).
 // Root finder: Ehrlich-Aberth (Newton on p with repulsion from the other approximations,
 // Gauss-Seidel order), cubic for simple roots; a fixed point is a root of p (an exact
@@ -27,12 +30,12 @@
 //    Each result is an exact eigenvalue, so the reported mu_bar is a LOWER BOUND of the
 //    swapped row's largest; that it is the largest is not proven (certified = false). On the
 //    tests' swaps it is equal on all but a few per cent (those moving the weakest blade).
-//    O(m n d^2) per iteration.
+//    O(m n r^2) per iteration.
 //  * AllRoots: all n iterated; certified when every root converged and the trace identity
 //      sum_i gamma_i' = trace H' = trace H = sum_j lambda_j
 //    holds to trace_tolerance (a swap permutes the diagonal blocks K_s^{-1}(M_s + A_00) of H,
 //    A_00 the diagonal block of the circulant A_phys, so the trace is unchanged); n converged
-//    roots whose sum is right are the n roots of p. O(n^2 d^2) per sweep.
+//    roots whose sum is right are the n roots of p. O(n^2 r^2) per sweep.
 // mu_bar from gamma by eq. (12), principal root (solvers/complex_frequency.hpp).
 // Requires a common elastic axis (A_phys independent of the blades).
 #include <Eigen/Core>
