@@ -148,41 +148,52 @@ EigenSwapState::Swap EigenSwapState::prepare(int slot_a, int slot_b) const {
 namespace {
 
 // p'/p at z (header): -sum_j t_j + trace(S^{-1} S'), t_j = 1/(lambda_j - z), with
-// G = sum_j t_j C_j and G' = sum_j t_j^2 C_j accumulated in one pass over the poles, C_j =
-// u_j w_j^T (column j of c: C_j(p, q) at p R + q), R the active DOFs, fixed so that the
-// accumulators stay in registers and the R x R algebra is unrolled.
+// G = sum_j t_j C_j and G' = sum_j t_j^2 C_j, C_j = u_j w_j^T (column j of c: C_j(p, q) at
+// p R + q), R the active DOFs, fixed so that the R x R algebra is unrolled. One pass forms
+// t_j and t_j^2 (into `scratch`, 4 n doubles), then two entries of G and G' at a time are
+// accumulated over the poles (their eight sums stay in registers: 12 % faster than all R^2 in
+// one pass, bench_arrangement).
 template <int R>
 cd log_derivative_fixed(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& c, const Small& dm,
-                        const SmallVec& dk, cd z) {
+                        const SmallVec& dk, cd z, double* scratch) {
   constexpr int rr = R * R;
+  constexpr int kChunk = 2;
   const Eigen::Index n = lambda.size();
   // Real arithmetic (std::complex's multiplication and division check for NaN/inf and call
   // libgcc's __muldc3/__divdc3: the poles are finite and distinct from z here).
-  double g[rr][2] = {};
-  double gp[rr][2] = {};
   double sum_re = 0.0;
   double sum_im = 0.0;
   const double zr = z.real();
   const double zi = z.imag();
   const double* lp = reinterpret_cast<const double*>(lambda.data());
-  const double* cp = reinterpret_cast<const double*>(c.data());
-  for (Eigen::Index j = 0; j < n; ++j, lp += 2, cp += 2 * rr) {
+  double* tp = scratch;
+  for (Eigen::Index j = 0; j < n; ++j, lp += 2, tp += 4) {
     const double dr = lp[0] - zr;
     const double di = lp[1] - zi;
     const double inv = 1.0 / (dr * dr + di * di);
     const double tr = dr * inv;  // t = 1/(lambda_j - z)
     const double ti = -di * inv;
-    const double t2r = tr * tr - ti * ti;
-    const double t2i = 2.0 * tr * ti;
+    tp[0] = tr;
+    tp[1] = ti;
+    tp[2] = tr * tr - ti * ti;  // t^2
+    tp[3] = 2.0 * tr * ti;
     sum_re += tr;
     sum_im += ti;
-    for (int k = 0; k < rr; ++k) {
-      const double cr = cp[2 * k];
-      const double ci = cp[2 * k + 1];
-      g[k][0] += tr * cr - ti * ci;
-      g[k][1] += tr * ci + ti * cr;
-      gp[k][0] += t2r * cr - t2i * ci;
-      gp[k][1] += t2r * ci + t2i * cr;
+  }
+  double g[rr][2] = {};
+  double gp[rr][2] = {};
+  for (int k0 = 0; k0 < rr; k0 += kChunk) {
+    const double* cp = reinterpret_cast<const double*>(c.data()) + 2 * k0;
+    const double* t = scratch;
+    for (Eigen::Index j = 0; j < n; ++j, cp += 2 * rr, t += 4) {
+      for (int k = 0; k < kChunk; ++k) {
+        const double cr = cp[2 * k];
+        const double ci = cp[2 * k + 1];
+        g[k0 + k][0] += t[0] * cr - t[1] * ci;
+        g[k0 + k][1] += t[0] * ci + t[1] * cr;
+        gp[k0 + k][0] += t[2] * cr - t[3] * ci;
+        gp[k0 + k][1] += t[2] * ci + t[3] * cr;
+      }
     }
   }
   using Fixed = Eigen::Matrix<cd, R, R>;
@@ -206,9 +217,9 @@ cd log_derivative_fixed(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& 
 
 // r is 2 or 4: slot b's active DOFs mirror slot a's (dZ_b = -dZ_a), d <= 2.
 cd log_derivative(const Eigen::VectorXcd& lambda, const Eigen::MatrixXcd& c, int r, const Small& dm,
-                  const SmallVec& dk, cd z) {
-  if (r == 2) return log_derivative_fixed<2>(lambda, c, dm, dk, z);
-  if (r == 4) return log_derivative_fixed<4>(lambda, c, dm, dk, z);
+                  const SmallVec& dk, cd z, double* scratch) {
+  if (r == 2) return log_derivative_fixed<2>(lambda, c, dm, dk, z, scratch);
+  if (r == 4) return log_derivative_fixed<4>(lambda, c, dm, dk, z, scratch);
   throw std::logic_error("evaluate_swap: " + std::to_string(r) + " active DOFs (2 or 4 expected)");
 }
 
@@ -304,6 +315,7 @@ EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
   if (options.all_roots) std::iota(active.begin(), active.end(), 0);
 
   EigenSwapResult result;
+  std::vector<double> scratch(4 * static_cast<std::size_t>(n));  // t_j, t_j^2 per root step
   std::vector<char> done(active.size(), 0);
   std::size_t remaining = active.size();
   for (int sweep = 0; sweep < options.max_iterations && remaining > 0; ++sweep) {
@@ -312,7 +324,8 @@ EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
       if (done[c]) continue;
       const Eigen::Index i = active[c];
       const cd zi = z(i);
-      const cd newton = 1.0 / log_derivative(lambda_, swap.c, swap.r, swap.dm, swap.dk, zi);
+      const cd newton =
+          1.0 / log_derivative(lambda_, swap.c, swap.r, swap.dm, swap.dk, zi, scratch.data());
       double rep_re = 0.0;
       double rep_im = 0.0;
       for (Eigen::Index l = 0; l < n; ++l) {
