@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "aero/cascade_pressure.hpp"
@@ -14,16 +15,16 @@ namespace bladerow::detail {
 namespace {
 
 // Rows 0..M-1: the collocation nodes theta_i; row M: theta = 0 (x = -1, the leading edge).
+// Per thread and grid size (a row's k range visits a few M; each matrix costs M^3 cosines).
 const Eigen::MatrixXd& log_weight_matrix(int M) {
-  thread_local int cached_M = 0;
-  thread_local Eigen::MatrixXd W;
-  if (cached_M != M) {
-    const CollocationGrid& grid = collocation_grid(M);
-    W.resize(M + 1, M);
-    for (int i = 0; i <= M; ++i) W.row(i) = log_weights(M, i < M ? grid.theta(i) : 0.0);
-    cached_M = M;
-  }
-  return W;
+  thread_local std::map<int, Eigen::MatrixXd> cache;
+  auto it = cache.find(M);
+  if (it != cache.end()) return it->second;
+  if (cache.size() >= 16) cache.clear();  // bounded memory (at most 16 grids kept)
+  const CollocationGrid& grid = collocation_grid(M);
+  Eigen::MatrixXd W(M + 1, M);
+  for (int i = 0; i <= M; ++i) W.row(i) = log_weights(M, i < M ? grid.theta(i) : 0.0);
+  return cache.emplace(M, std::move(W)).first->second;
 }
 
 // Right-hand sides (columns heave, pitch, gust): ( int_{-1}^{x} e^{-i mu x'} (w' + i k w) dx'
@@ -207,7 +208,15 @@ CanonicalForces subsonic_forces(const SubsonicFrame& f, const IsolatedDifference
   const cdouble ik(0.0, f.khat);
   A.noalias() -= (ik * std::exp(ik)) * Eigen::VectorXcd::Ones(M) * u.transpose();
   if (f.kappa > 0.0) A += correction(f, iso, beta_transformed, grid);
-  const Eigen::MatrixXcd q = A.partialPivLu().solve(right_hand_sides(f, grid));
+  // The right-hand sides depend on (k, M, grid) only: the last ones per thread.
+  thread_local double rhs_k = -1.0, rhs_mach = -1.0;
+  thread_local Eigen::MatrixXcd rhs;
+  if (rhs_k != f.k || rhs_mach != f.mach || rhs.rows() != M) {
+    rhs = right_hand_sides(f, grid);
+    rhs_k = f.k;
+    rhs_mach = f.mach;
+  }
+  const Eigen::MatrixXcd q = A.partialPivLu().solve(rhs);
   if (!q.allFinite()) throw std::runtime_error("subsonic cascade: singular collocation system");
   CanonicalForces forces;
   const double w = M_PI / M;
