@@ -60,4 +60,4 @@ bladerow_cli_test(test_cli_arrangement_design SOURCE_DIR)
 # Compressible flow (issue 16): [aero] mach / theory, bad values, a subsonic flutter point on
 # subsonic tables, M = 0 = the incompressible case, the matched point V_F = M a_inf, results.json's
 # acoustic resonances against their closed form (N = 3, a few seconds).
-bladerow_cli_test(test_cli_compressible)
+bladerow_cli_test(test_cli_compressible SOURCE_DIR)

@@ -258,4 +258,13 @@ TEST(CliCompressible, ResonancesAgainstTheClosedForm) {
   EXPECT_NE(r.err.find("acoustic resonance"), std::string::npos) << r.err;
 }
 
+// The shipped examples/compressible cases validate (they run for minutes: not run here).
+TEST(CliCompressible, ExamplesValidate) {
+  for (const char* name : {"fig06_mach", "fig13_mach", "matched"}) {
+    const Result r = run_cli({"validate", std::string(BLADEROW_SOURCE_DIR) +
+                                              "/examples/compressible/" + name + ".toml"});
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+  }
+}
+
 }  // namespace
