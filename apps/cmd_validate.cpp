@@ -27,10 +27,14 @@ int run_validate(const std::vector<std::string>& args, std::ostream& out) {
   for (const RunSpec& run : c.runs) {
     out << "  " << (run.name.empty() ? std::string("case") : "variant " + run.name)
         << ": N = " << run.blades << ", " << ToString(run.dof) << ", " << run.mistuning.size()
-        << " mistuning(s); analyses:";
+        << " mistuning(s)";
+    if (run.theory == AeroTheory::Subsonic) out << ", subsonic M = " << run.mach;
+    out << "; analyses:";
     if (run.modes) out << " modes";
     if (run.rootlocus) out << " rootlocus";
     if (run.flutter) out << " flutter";
+    if (run.flutter && run.flutter->speed_of_sound)
+      out << "(+ matched point, a_inf = " << *run.flutter->speed_of_sound << ")";
     if (run.response) out << " response";
     if (run.sweep)
       out << " sweep(" << ToString(run.sweep->parameter) << ", " << run.sweep->values.size()

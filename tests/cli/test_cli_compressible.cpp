@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bladerow/aero/subsonic_cascade.hpp"
@@ -260,10 +261,15 @@ TEST(CliCompressible, ResonancesAgainstTheClosedForm) {
 
 // The shipped examples/compressible cases validate (they run for minutes: not run here).
 TEST(CliCompressible, ExamplesValidate) {
-  for (const char* name : {"fig06_mach", "fig13_mach", "matched"}) {
+  const std::vector<std::pair<const char*, const char*>> cases = {
+      {"fig06_mach", "subsonic M = 0.7"},
+      {"fig13_mach", "subsonic M = 0.7"},
+      {"matched", "matched point, a_inf = 1.5"}};
+  for (const auto& [name, says] : cases) {
     const Result r = run_cli({"validate", std::string(BLADEROW_SOURCE_DIR) +
                                               "/examples/compressible/" + name + ".toml"});
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_NE(r.out.find(says), std::string::npos) << r.out;
   }
 }
 
