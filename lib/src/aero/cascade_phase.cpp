@@ -89,10 +89,24 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
   }
 }
 
+FarSteps::FarSteps(const CollocationGrid& grid, const RowKernel& kernel, double X)
+    : re(grid.M), im(grid.M) {
+  // e^{2 pi i D/d} = e^{2 pi D cx} e^{2 pi i D sx}, D = X - x_q (far_moments).
+  const double cx = std::cos(kernel.stagger()) / kernel.gap();
+  const double sx = std::sin(kernel.stagger()) / kernel.gap();
+  for (int q = 0; q < grid.M; ++q) {
+    const double D = X - grid.x(q);
+    const double e2 = std::exp(2.0 * kPi * D * cx);
+    re[q] = e2 * std::cos(2.0 * kPi * D * sx);
+    im[q] = e2 * std::sin(2.0 * kPi * D * sx);
+  }
+}
+
 CascadePairs::CascadePairs(const CollocationGrid& grid, const RowKernel& kernel,
                            const UpstreamRule& rule)
     : steady(kernel, grid.x.data(), grid.M, grid.x.data(), grid.M),
-      near(kernel, rule.x.data(), rule.size(), grid.x.data(), grid.M) {}
+      near(kernel, rule.x.data(), rule.size(), grid.x.data(), grid.M),
+      far(grid, kernel, rule.X) {}
 
 CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
                            const UpstreamRule& rule, const CascadePairs& pairs)
@@ -107,12 +121,12 @@ CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
   // As steady_row_operator: the midpoint rule in theta (cascade_pressure.cpp).
   K *= M_PI / M;
   K += grid.isolated_steady.cast<cdouble>();
-  solve(grid, K, Eigen::MatrixXcd(0, M));
+  solve(grid, K, Eigen::MatrixXcd(0, M), &pairs.far);
   pairs.near.apply(kernel, upstream, nodes, z_, V_);  // V = K_reg z on the near nodes
 }
 
 void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0,
-                         const Eigen::MatrixXcd& near) {
+                         const Eigen::MatrixXcd& near, const FarSteps* steps) {
   const int M = grid.M;
   const double w = kPi / M;
   Eigen::MatrixXcd E(M, 3);
@@ -127,11 +141,11 @@ void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0
   Xm_ = w * (z_.transpose() * grid.x.cast<cdouble>());
   // V = K_reg z on the near nodes.
   V_.noalias() = near * z_;
-  far_moments(grid);
+  far_moments(grid, steps);
 }
 
 BLADEROW_SIMD_CLONES
-void CascadePhase::far_moments(const CollocationGrid& grid) {
+void CascadePhase::far_moments(const CollocationGrid& grid, const FarSteps* steps) {
   // Far moments: e^{lambda_m D} = e^{lambda_0 D} (e^{2 pi i D/d})^m, D = X - x_q < 0,
   // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp). With
   // 1/d = (sx - i cx), sx = sin(xi)/s, cx = cos(xi)/s: e^{2 pi i D/d} = e^{2 pi D cx}
@@ -152,8 +166,14 @@ void CascadePhase::far_moments(const CollocationGrid& grid) {
   std::vector<double> pr(3 * rows, 0.0), pi(3 * rows, 0.0), qr(3 * rows, 0.0), qi(3 * rows, 0.0);
   for (int q = 0; q < M; ++q) {
     const double D = X_ - grid.x(q);
-    const double e2 = std::exp(2.0 * kPi * D * cx), eb = std::exp(beta_ * D * cx);
-    const double rlr = e2 * std::cos(2.0 * kPi * D * sx), rli = e2 * std::sin(2.0 * kPi * D * sx);
+    const double eb = std::exp(beta_ * D * cx);
+    double rlr, rli;
+    if (steps) {
+      rlr = steps->re[q], rli = steps->im[q];
+    } else {
+      const double e2 = std::exp(2.0 * kPi * D * cx);
+      rlr = e2 * std::cos(2.0 * kPi * D * sx), rli = e2 * std::sin(2.0 * kPi * D * sx);
+    }
     const double cb = std::cos(beta_ * D * sx), sb = std::sin(beta_ * D * sx);
     double elr = eb * cb, eli = eb * sb;  // e^{lambda_0 D}
     // e^{mu_0 D} e^{-2 pi i D/conj d}: (cb + i sb)/eb times (rlr - i rli).
@@ -193,7 +213,8 @@ void CascadePhase::far_moments(const CollocationGrid& grid) {
   }
 }
 
-CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta) const {
+CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta,
+                                    const FarSteps* steps) const {
   if (grid.M != z_.rows() || !(beta > 0.0 && beta < 2.0 * kPi)) {
     throw std::logic_error("CascadePhase::mirrored: another grid or beta outside (0, 2 pi)");
   }
@@ -205,7 +226,7 @@ CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta) co
   out.F_ = F_.conjugate();
   out.Xm_ = Xm_.conjugate();
   out.V_ = V_.conjugate();
-  out.far_moments(grid);
+  out.far_moments(grid, steps);
   return out;
 }
 
@@ -224,7 +245,8 @@ void for_each_row_phase(const CollocationGrid& grid, double gap_semichords, doub
         keep_pairs ? CascadePhase(grid, kernel, rule, *pairs) : CascadePhase(grid, kernel, rule);
     visit(r, phase);
     if (r > 0 && 2 * r < blades) {
-      visit(blades - r, phase.mirrored(grid, 2.0 * kPi * (blades - r) / blades));
+      visit(blades - r, phase.mirrored(grid, 2.0 * kPi * (blades - r) / blades,
+                                       keep_pairs ? &pairs->far : nullptr));
     }
   }
 }

@@ -77,9 +77,16 @@ class FrequencyTerms {
 /// The beta-dependent, k-independent part of the cascade problem for one phase angle.
 /// The beta-independent kernel pairs of a row on one grid and near rule: the steady operator's
 /// (nodes x nodes) and the near region's (near nodes x nodes), for CascadePhase.
+/// The far series' step e^{2 pi i (X - x_q)/d} at each node q (it does not depend on beta).
+struct FarSteps {
+  std::vector<double> re, im;
+  FarSteps(const CollocationGrid& grid, const RowKernel& kernel, double X);
+};
+
 struct CascadePairs {
   CascadePairs(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule);
   RowKernelPairs steady, near;
+  FarSteps far;
 };
 
 class CascadePhase {
@@ -100,13 +107,16 @@ class CascadePhase {
   /// = conj K_beta(Delta), so B0(2 pi - beta) = conj B0(beta) (the isolated part is real) and z_j,
   /// F_j, X_j and V_j are the conjugates of this phase's (e_j real); the far moments depend on beta
   /// through lambda_m, mu_m and are computed anew. No LU, no kernel block: half a row's cost.
-  CascadePhase mirrored(const CollocationGrid& grid, double beta) const;
+  /// (`steps`: the row's FarSteps, or null to compute them.)
+  CascadePhase mirrored(const CollocationGrid& grid, double beta,
+                        const FarSteps* steps = nullptr) const;
 
  private:
   CascadePhase() = default;
   // From B0 and the near kernel block: z, the force integrals, V and the far moments.
-  void solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0, const Eigen::MatrixXcd& near);
-  void far_moments(const CollocationGrid& grid);
+  void solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0, const Eigen::MatrixXcd& near,
+             const FarSteps* steps = nullptr);
+  void far_moments(const CollocationGrid& grid, const FarSteps* steps);
 
   double beta_ = 0.0, X_ = 0.0;
   cdouble d_;
