@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -257,6 +258,30 @@ TEST(CliCompressible, ResonancesAgainstTheClosedForm) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("modes.k"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("acoustic resonance"), std::string::npos) << r.err;
+}
+
+// The façade's fields: AeroSource::subsonic refuses M outside [0, 1) naming mach; mach() of
+// each kind of source; the matched point needs a cascade source and a positive a_inf.
+TEST(CliCompressible, FacadeMachFieldAndMatchedInputs) {
+  for (const double bad : {1.0, -0.1, std::nan("")}) {
+    try {
+      (void)AeroSource::subsonic(geometry(), bad);
+      ADD_FAILURE() << "mach = " << bad << " accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("mach"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_EQ(AeroSource::whitehead(geometry()).mach(), 0.0);
+  EXPECT_EQ(AeroSource::subsonic(geometry(), 0.4).mach(), 0.4);
+  EXPECT_EQ(AeroSource::subsonic(geometry(), 0.4).name(), "subsonic");
+  const AeroSource user = AeroSource::tables([](double) { return AeroTable{}; });
+  EXPECT_FALSE(user.mach().has_value());
+  Problem p(tuned_row(), user);
+  EXPECT_EQ(solve_matched_flutter(p, 3.0).status, Status::InvalidInput);
+  p.aero = AeroSource::whitehead(geometry());
+  const MatchedFlutterResult m = solve_matched_flutter(p, 0.0);
+  EXPECT_EQ(m.status, Status::InvalidInput);
+  EXPECT_NE(m.message.find("speed_of_sound"), std::string::npos) << m.message;
 }
 
 // The shipped examples/compressible cases validate (they run for minutes: not run here).
