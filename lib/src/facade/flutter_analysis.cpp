@@ -132,6 +132,16 @@ struct MatchedRun {
   bool converged(double mach, double g) const {
     return std::isfinite(g) && std::abs(g) <= out_tolerance * mach * a_inf;
   }
+  /// search(mach, g), then, when |g| is within tolerance, the matched point recorded. True
+  /// when the iteration is over (the search failed or M is the matched point).
+  bool finished_at(double mach, double& g) {
+    if (!search(mach, g)) return true;
+    if (!converged(mach, g)) return false;
+    out.status = Status::Converged;
+    out.matched = true;
+    out.mach = mach;
+    return true;
+  }
   double out_tolerance = 0.0;
 };
 
@@ -175,13 +185,7 @@ void refine_matched(MatchedRun& run, End lo, End hi, int budget) {
     const double m = (bisect || !std::isfinite(g_lo)) ? 0.5 * (lo.m + hi.m)
                                                       : (lo.m * g_hi - hi.m * g_lo) / (g_hi - g_lo);
     double g = 0.0;
-    if (!run.search(m, g)) return;
-    if (run.converged(m, g)) {
-      run.out.status = Status::Converged;
-      run.out.matched = true;
-      run.out.mach = m;
-      return;
-    }
+    if (run.finished_at(m, g)) return;
     const End e{m, g, g + m * run.a_inf};
     if (g > 0.0) {
       lo = e, g_lo = g;
@@ -221,13 +225,7 @@ void scan_matched(MatchedRun& run, const MatchedFlutterOptions& o, int used) {
     }
     const double m = o.mach_max * j / kScan;
     double g = 0.0;
-    if (!run.search(m, g)) return;
-    if (run.converged(m, g)) {
-      run.out.status = Status::Converged;
-      run.out.matched = true;
-      run.out.mach = m;
-      return;
-    }
+    if (run.finished_at(m, g)) return;
     if (g <= 0.0) {
       refine_matched(run, prev, {m, g, g + m * run.a_inf}, o.max_searches - used - 1);
       return;
@@ -254,13 +252,7 @@ void match(MatchedRun& run, const MatchedFlutterOptions& o) {
   }
   double m1 = std::min(g0 / run.a_inf, o.mach_max), g1 = 0.0;
   for (int n = 1; n < o.max_searches; ++n) {
-    if (!run.search(m1, g1)) return;
-    if (run.converged(m1, g1)) {
-      run.out.status = Status::Converged;
-      run.out.matched = true;
-      run.out.mach = m1;
-      return;
-    }
+    if (run.finished_at(m1, g1)) return;
     if (g1 <= 0.0) {
       refine_matched(run, {m0, g0, g0 + m0 * run.a_inf}, {m1, g1, g1 + m1 * run.a_inf},
                      o.max_searches - n - 1);
