@@ -67,13 +67,24 @@ AeroSource python_tables(py::function fn, double elastic_axis) {
       "python tables");
 }
 
+/// The geometry's source: Whitehead at mach = 0, the subsonic theory for 0 < mach < 1
+/// (AeroSource::subsonic names `mach` outside [0, 1)).
+AeroSource geometry_source(const CascadeGeometry& geometry, double mach, int terms) {
+  if (mach == 0.0) return AeroSource::whitehead(geometry, AeroOptions{terms});
+  return AeroSource::subsonic(geometry, mach, AeroOptions{terms});
+}
+
 Problem make_problem(const BladeRow& row, std::optional<CascadeGeometry> geometry,
                      std::optional<py::function> tables, py::tuple k_range, py::tuple band,
-                     const std::string& spacing, int terms) {
+                     const std::string& spacing, int terms, double mach) {
   if (geometry.has_value() == tables.has_value()) {
     throw std::invalid_argument("Problem: give exactly one of geometry= or tables=");
   }
-  Problem p(row, geometry ? AeroSource::whitehead(*geometry, AeroOptions{terms})
+  if (tables && mach != 0.0) {
+    throw std::invalid_argument("Problem: mach = " + std::to_string(mach) +
+                                " needs geometry= (user tables carry their own flow)");
+  }
+  Problem p(row, geometry ? geometry_source(*geometry, mach, terms)
                           : python_tables(*tables, row.blades.empty() ? 0.0 : row.blades[0].a));
   p.k_range = {k_range[0].cast<double>(), k_range[1].cast<double>(), k_range[2].cast<int>(),
                KSpacingFromString(spacing)};
@@ -91,15 +102,16 @@ AnalysisOptions options(const std::string& method, int count) {
 }
 
 void bind_problem(py::module_& m) {
-  py::class_<Problem>(m, "Problem", R"(A blade row and its aerodynamic source (Whitehead's
-theory for `geometry`, or `tables`: a callable k -> (N, 6) complex array about blade 0's
-axis), the k range of flutter searches (k_min, k_max, points; traced from k_max, low speed,
+  py::class_<Problem>(m, "Problem", R"(A blade row and its aerodynamic source (for `geometry`:
+Whitehead's incompressible theory at mach = 0, the subsonic compressible cascade for
+0 < mach < 1, docs/compressible.md; or `tables`: a callable k -> (N, 6) complex array about
+blade 0's axis), the k range of flutter searches (k_min, k_max, points; traced from k_max, low speed,
 down) and the omega/omega0 band of sweeps (min, max, points). Keeps the aerodynamic caches:
 reuse one Problem for repeated calls. Not thread-safe.)")
       .def(py::init(&make_problem), py::arg("row"), py::arg("geometry") = py::none(),
            py::arg("tables") = py::none(), py::arg("k_range") = py::make_tuple(0.05, 3.0, 60),
            py::arg("band") = py::make_tuple(0.9, 1.1, 201), py::arg("spacing") = "logarithmic",
-           py::arg("terms") = 0)
+           py::arg("terms") = 0, py::arg("mach") = 0.0)
       .def_readwrite("row", &Problem::row)
       .def_property(
           "k_range",
@@ -120,6 +132,7 @@ reuse one Problem for repeated calls. Not thread-safe.)")
             p.band = {t[0].cast<double>(), t[1].cast<double>(), t[2].cast<int>()};
           })
       .def_property_readonly("aero", [](const Problem& p) { return p.aero.name(); })
+      .def_property_readonly("mach", [](const Problem& p) { return p.aero.mach(); })
       .def_property_readonly("aero_evaluations",
                              [](const Problem& p) { return p.aero.evaluations(); })
       .def("validate", [](const Problem& p) {

@@ -99,3 +99,29 @@ def test_ctrl_c_in_a_table_callback_raises_keyboard_interrupt(geometry):
     assert 3 <= len(calls) <= 4
     again = br.solve_all_modes(problem, 0.642)
     assert again.usable
+
+
+def test_subsonic_flutter_speed_equals_cpp_tool(tmp_path, geometry):
+    # [aero] mach = 0.5 through `bladerow run` (the subsonic theory by default at M > 0) and
+    # Problem(mach=0.5): the same row, the same tables, the same flutter point; M = 0 stays
+    # Whitehead's, and a Mach number outside [0, 1) is refused naming mach.
+    mistuning = '[mistuning]\nkind = "alternating"\nlevel = 0.01'
+    flutter = "[aero]\nmach = 0.5\n\n[flutter]\nk_min = 0.3\nk_max = 1.5\nk_points = 14"
+    out = run_case(tmp_path, case_text(8, "torsion-only", flutter, mistuning))
+    cpp = read_csv(out / "flutter.csv")[0]
+    problem = br.Problem(rotor12_row(8, level=0.01), geometry, k_range=(0.3, 1.5, 14), mach=0.5)
+    assert problem.aero == "subsonic" and problem.mach == 0.5
+    result = br.solve_flutter(problem)
+    assert result.usable, result.message
+    assert result.search.status == "flutter" == cpp["status"]
+    assert result.flutter_speed == pytest.approx(float(cpp["V_F"]), rel=1e-9)
+    assert result.search.critical.k == pytest.approx(float(cpp["k_F"]), rel=1e-9)
+    incompressible = br.Problem(rotor12_row(8, level=0.01), geometry, k_range=(0.3, 1.5, 14))
+    assert br.solve_flutter(incompressible).flutter_speed != pytest.approx(result.flutter_speed,
+                                                                             rel=1e-3)
+    assert incompressible.aero == "whitehead" and incompressible.mach == 0.0
+    for bad in (1.0, -0.1, float("nan")):
+        with pytest.raises(ValueError, match="mach"):
+            br.Problem(rotor12_row(8), geometry, mach=bad)
+    with pytest.raises(ValueError, match="mach"):
+        br.Problem(rotor12_row(8), tables=lambda k: None, mach=0.5)
