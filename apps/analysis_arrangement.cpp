@@ -51,11 +51,7 @@ ArrangementObjective objective_of(const ArrangementAnalysis& a) {
 
 Problem problem_of(const RunSpec& run, const BladeRow& row) {
   Problem p{row, aero_source(run)};
-  if (run.flutter) {
-    const KRange& k = run.flutter->range;
-    p.k_range = {k.k_min, k.k_max, k.k_points,
-                 k.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear};
-  }
+  if (run.flutter) p.k_range = flutter_range(run.flutter->range);
   return p;
 }
 

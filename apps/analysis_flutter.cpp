@@ -54,10 +54,7 @@ void run_matched(const AnalysisContext& ctx, JsonWriter& j) {
   const FlutterAnalysis& f = *ctx.run.flutter;
   ctx.progress.stage(stage_prefix(ctx.run) + "matched flutter point (iteration on M)");
   Problem problem(ctx.row, aero_source(ctx.run));
-  problem.k_range.k_min = f.range.k_min;
-  problem.k_range.k_max = f.range.k_max;
-  problem.k_range.points = f.range.k_points;
-  problem.k_range.spacing = f.range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
+  problem.k_range = flutter_range(f.range);
   AnalysisOptions options;
   options.method = eigen_method(ctx.run.solver);
   options.flutter.refine_all = false;

@@ -216,10 +216,7 @@ StudySpec study_spec(const RunSpec& run) {
   if (run.modes) s.modes = StudyModes{run.modes->k.front()};
   if (run.flutter) {
     StudyFlutter f;
-    f.range.k_min = run.flutter->range.k_min;
-    f.range.k_max = run.flutter->range.k_max;
-    f.range.points = run.flutter->range.k_points;
-    f.range.spacing = run.flutter->range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
+    f.range = flutter_range(run.flutter->range);
     s.flutter = f;
   }
   return s;

@@ -371,11 +371,7 @@ void check_design_case(Reader& r, const Scope& root, RunSpec& run, bool& ok) {
   }
   if (d.target.objective == DesignObjective::FlutterSpeed) {
     needs_flutter_range(r, s, run, ok);
-    if (run.flutter) {
-      const KRange& k = run.flutter->range;
-      d.target.range = {k.k_min, k.k_max, k.k_points,
-                        k.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear};
-    }
+    if (run.flutter) d.target.range = flutter_range(run.flutter->range);
   }
   if (!ok) return;
   check_k_domain(r, s, run, d.target.k);

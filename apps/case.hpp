@@ -17,6 +17,7 @@
 #include "bladerow/aero_source.hpp"
 #include "bladerow/fast/solver_choice.hpp"
 #include "bladerow/method.hpp"
+#include "bladerow/problem.hpp"
 #include "bladerow/structure/blade_properties.hpp"
 #include "bladerow/structure/blade_row.hpp"
 #include "bladerow/structure/dof_model.hpp"
@@ -62,6 +63,11 @@ struct KRange {
   int k_points = 40;
   bool logarithmic = true;
 };
+
+/// The library's k range (problem.hpp) of a case's KRange.
+inline FlutterRange flutter_range(const KRange& k) {
+  return {k.k_min, k.k_max, k.k_points, k.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear};
+}
 
 /// `modes`: eigenvalues and mode shapes at each k: every mode, or the `count` least stable.
 struct ModesAnalysis {

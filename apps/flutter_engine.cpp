@@ -156,10 +156,7 @@ RootLocus FlutterEngine::root_locus(const BladeRow& row, const KRange& range, Ei
 
 FlutterSummary FlutterEngine::flutter(const BladeRow& row, const KRange& range) {
   Problem problem(row, impl_->range_source(range));
-  problem.k_range.k_min = range.k_min;
-  problem.k_range.k_max = range.k_max;
-  problem.k_range.points = range.k_points;
-  problem.k_range.spacing = range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
+  problem.k_range = flutter_range(range);
   AnalysisOptions options;
   options.method = eigen_method(impl_->method);
   options.flutter.refine_all = false;  // only the critical crossing; the others are estimates
