@@ -14,4 +14,5 @@ bladerow_add_test(test_aero_subsonic
   test_subsonic_cascade.cpp
   test_subsonic_resonance.cpp
   test_subsonic_lattice.cpp
+  test_subsonic_possio.cpp
   subsonic_lattice.cpp)
