@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "bladerow/aero/subsonic_cascade.hpp"
@@ -88,6 +89,30 @@ TEST(SubsonicCascade, PhaseAverageTendsToPossioLikeOneOverGap) {
     const double e = max_relative_difference(avg, possio);
     EXPECT_LT(e * gap, 0.15) << "M=" << c.mach << " k=" << c.k << " e=" << e;
     EXPECT_GT(max_relative_difference(possio, isolated_airfoil(c.k, a)), 10.0 * 0.15 / gap);
+  }
+}
+
+// The issue grid at s/c = 64 (docs/compressible.md §8; ~2 min, run with
+// --gtest_also_run_disabled_tests): M 0.1-0.9 x k 0.05-3 x stagger 0 / 45 deg, 40 cases.
+// Measured err (s/c) <= 2.7 unstaggered (pre-asymptotic, §8) and <= 0.11 at 45 deg.
+TEST(SubsonicCascade, DISABLED_PhaseAverageOnTheIssueGrid) {
+  const double gap = 64.0, a = 0.25;
+  for (double mach : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    for (double k : {0.05, 0.3, 1.0, 3.0}) {
+      // Modes: ~3 per unit of the fastest chordwise wavenumber k (1 + M) / B^2 (converged to
+      // ~1e-14 against 4/3 as many on this grid).
+      const int n = (20 + static_cast<int>(3.0 * k * (1.0 + mach) / (1.0 - mach * mach))) * 4 / 3;
+      const AeroCoefficients possio = possio_coefficients(mach, k, a, n, n + n / 2 + 4, 16 + n / 2);
+      for (double stagger_deg : {0.0, 45.0}) {
+        CascadeGeometry g;
+        g.gap_chord = gap;
+        g.stagger = stagger_deg * M_PI / 180.0;
+        const double e = max_relative_difference(beta_average(g, k, mach, a, 20), possio);
+        std::printf("M=%.1f k=%.2f xi=%2.0f  |average - Possio| %.2e (x s/c %.3f)\n", mach, k,
+                    stagger_deg, e, e * gap);
+        EXPECT_LT(e * gap, stagger_deg > 0.0 ? 0.15 : 3.0);
+      }
+    }
   }
 }
 
