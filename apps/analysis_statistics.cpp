@@ -38,7 +38,8 @@ int study_threads(const AnalysisContext& ctx) {
 }
 
 /// What the samples' quantities ran on (results.json "solver" / statistics.path).
-std::string path_text(const StudySpec& spec) {
+/// flutter_tables: PreparedStudy::flutter_tables_path.
+std::string path_text(const StudySpec& spec, const std::string& flutter_tables) {
   std::string p;
   if (spec.response || spec.modes)
     p = "dense physical spectrum per sample (" + ToString(spec.backend) +
@@ -47,7 +48,8 @@ std::string path_text(const StudySpec& spec) {
   if (spec.flutter)
     p += std::string(p.empty() ? "" : "; ") +
          "flutter speed: the façade's flutter search in its critical mode (the flutter point "
-         "only: FlutterSearchMode::Critical, docs/flutter.md 3b) on Whitehead's interpolant";
+         "only: FlutterSearchMode::Critical, docs/flutter.md 3b) on " +
+         flutter_tables + " tables";
   return p;
 }
 
@@ -71,8 +73,10 @@ void model_json(JsonWriter& j, const StatisticsAnalysis& a) {
 }
 
 /// The study's results.json object (inside "analyses").
+/// flutter_tables: the tables the searches read (PreparedStudy / StudyResult::flutter_tables_path).
 void study_json(JsonWriter& j, const RunSpec& run, const PreparedStudy& st,
-                const std::vector<SampleRecord>& records, int threads, std::size_t resumed) {
+                const std::vector<SampleRecord>& records, int threads, std::size_t resumed,
+                const std::string& flutter_tables) {
   const StatisticsAnalysis& a = *run.statistics;
   j.begin_object("statistics");
   j.value("samples", a.samples).value("seed", std::to_string(a.seed));
@@ -81,7 +85,8 @@ void study_json(JsonWriter& j, const RunSpec& run, const PreparedStudy& st,
   j.end_array();
   j.value("keep_blades", a.keep_blades);
   model_json(j, a);
-  j.value("path", path_text(st.spec)).value("spectrum", ToString(a.backend));
+  j.value("path", path_text(st.spec, flutter_tables)).value("spectrum", ToString(a.backend));
+  if (st.spec.flutter) j.value("flutter_tables", flutter_tables);
   j.value("threads", threads);
   const std::size_t total = a.levels.size() * static_cast<std::size_t>(a.samples);
   j.value("samples_total", static_cast<long>(total));
@@ -130,7 +135,7 @@ std::vector<SampleBlade> sample_blades(const PreparedStudy& st) {
 
 /// Under mpirun: every rank computes its share, rank 0 (this process) gathers and writes.
 std::vector<SampleRecord> run_on_ranks(const AnalysisContext& ctx, const std::string& stage,
-                                       int& threads) {
+                                       int& threads, std::string& flutter_tables) {
   const StatisticsAnalysis& a = *ctx.run.statistics;
   const int t = ctx.options.threads > 0 ? ctx.options.threads : a.threads;
   StudyResult r = run_study_on_ranks(study_spec(ctx.run), t, [&](std::size_t done, std::size_t n) {
@@ -139,6 +144,7 @@ std::vector<SampleRecord> run_on_ranks(const AnalysisContext& ctx, const std::st
   });
   ctx.progress.advance(units(ctx.run));
   threads = r.threads;
+  flutter_tables = r.flutter_tables_path;
   return std::move(r.records);
 }
 
@@ -147,14 +153,19 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   const StatisticsAnalysis& a = *run.statistics;
   const std::string stage = stage_prefix(run) + "statistics: ";
   if (mpi_session() != nullptr) {
-    const PreparedStudy st = prepare_study(study_spec(run));  // the tuned peaks for the json
+    // The tuned peaks for the json (the ranks build the flutter tables: not again here).
+    StudySpec for_json = study_spec(run);
+    for_json.subsonic_interpolant_min_searches = 0;
+    const PreparedStudy st = prepare_study(for_json);
     int threads = 1;
-    const std::vector<SampleRecord> records = run_on_ranks(ctx, stage, threads);
+    std::string tables;
+    const std::vector<SampleRecord> records = run_on_ranks(ctx, stage, threads, tables);
     write_samples_csv(ctx.dir, records);
     write_statistics_csv(ctx.dir, records, a.confidence);
     if (a.keep_blades) write_sample_blades_csv(ctx.dir, sample_blades(st));
-    study_json(j, run, st, records, threads, 0);
-    return path_text(st.spec) + " on " + std::to_string(mpi_session()->size()) + " MPI ranks";
+    study_json(j, run, st, records, threads, 0, tables);
+    return path_text(st.spec, tables) + " on " + std::to_string(mpi_session()->size()) +
+           " MPI ranks";
   }
   ctx.progress.stage(stage + "the tuned reference");
   const PreparedStudy st = prepare_study(study_spec(run));
@@ -184,8 +195,8 @@ std::string run(const AnalysisContext& ctx, JsonWriter& j) {
   write_samples_csv(ctx.dir, records);
   write_statistics_csv(ctx.dir, records, a.confidence);
   if (a.keep_blades) write_sample_blades_csv(ctx.dir, sample_blades(st));
-  study_json(j, run, st, records, threads, resumed);
-  return path_text(st.spec);
+  study_json(j, run, st, records, threads, resumed, st.flutter_tables_path);
+  return path_text(st.spec, st.flutter_tables_path);
 }
 
 }  // namespace

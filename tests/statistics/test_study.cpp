@@ -219,5 +219,46 @@ TEST(Study, InvalidSpecsAreAStatusNotAThrow) {
   EXPECT_NE(message(s).find("tuned"), std::string::npos);
 }
 
+// A subsonic study's searches on one SubsonicInterpolant (StudySpec::
+// subsonic_interpolant_min_searches) against the same study on direct tables (the second
+// method: every (k, beta_r) computed by subsonic_cascade_coefficients itself).
+TEST(StudySubsonic, InterpolatedSearchesEqualTheDirectOnes) {
+  StudySpec s = rotor12_spec(3, DofModel::Coupled, 0.0);
+  s.aero = AeroSource::subsonic(rotor12_geometry(), 0.5);
+  s.levels = {0.02};
+  s.samples = 2;
+  s.flutter = StudyFlutter{};
+  s.flutter->range = FlutterRange{0.3, 1.6, 12};
+  s.flutter->options.flutter.mu_tolerance = 1e-13;
+  StudyOptions o;
+  o.threads = 2;
+  s.subsonic_interpolant_min_searches = 2;
+  const StudyResult interpolated = run_study(s, o);
+  s.subsonic_interpolant_min_searches = 0;
+  const StudyResult direct = run_study(s, o);
+  ASSERT_EQ(interpolated.status, Status::Converged) << interpolated.message;
+  ASSERT_EQ(direct.status, Status::Converged) << direct.message;
+  EXPECT_EQ(interpolated.flutter_tables_path, "subsonic-interpolant");
+  EXPECT_EQ(direct.flutter_tables_path.rfind("direct (2 searches", 0), 0u)
+      << direct.flutter_tables_path;
+  ASSERT_EQ(interpolated.records.size(), 2u);
+  ASSERT_EQ(direct.records.size(), 2u);
+  int flutters = 0;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const SampleRecord &a = interpolated.records[i], &b = direct.records[i];
+    ASSERT_EQ(a.status, b.status) << a.message << " / " << b.message;
+    ASSERT_EQ(std::isfinite(a.value), std::isfinite(b.value)) << a.value << " / " << b.value;
+    if (!std::isfinite(a.value)) continue;  // no flutter in the range (inf) in both
+    ++flutters;
+    std::printf("[ study ] M = 0.5 sample %d: V_F %.12f (interpolated) %.12f (direct), k %.9f\n",
+                a.sample, a.value, b.value, b.k);
+    EXPECT_NEAR(a.value, b.value, 1e-9 * b.value);
+    EXPECT_NEAR(a.k, b.k, 1e-8 * b.k);
+  }
+  EXPECT_GT(flutters, 0);  // the comparison must have a flutter point to compare
+  s.subsonic_interpolant_min_searches = -1;
+  EXPECT_EQ(run_study(s, o).status, Status::InvalidInput);
+}
+
 }  // namespace
 }  // namespace bladerow

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/analysis.hpp"
 #include "bladerow/flutter/aero_cache.hpp"
 #include "bladerow/statistics/counter_random.hpp"
@@ -59,11 +60,50 @@ void validate_spec(const StudySpec& s) {
     s.response->peak.validate();
   }
   if (s.modes) detail::require_positive("StudySpec: ", "modes.k", s.modes->k);
+  if (s.subsonic_interpolant_min_searches < 0) {
+    throw std::invalid_argument("StudySpec: subsonic_interpolant_min_searches must be >= 0 (got " +
+                                std::to_string(s.subsonic_interpolant_min_searches) + ")");
+  }
   if (s.flutter) detail::require(detail::k_range_error(s.flutter->range));
 }
 
-/// A thread-safe table source for the flutter searches of the samples.
-AeroTableFn flutter_source(StudySpec& spec) {
+/// The subsonic interpolant for every sample's search, or null with `why` (direct tables):
+/// fewer searches than spec.subsonic_interpolant_min_searches, or no convergence. Its
+/// evaluation budget grows with the pieces (one per beta_r and resonance in the range, ~36-108
+/// nodes each) so that large rows can converge.
+std::shared_ptr<const SubsonicInterpolant> subsonic_interpolant(const StudySpec& spec,
+                                                                std::string& why) {
+  const FlutterRange& r = spec.flutter->range;
+  const int n = spec.tuned.size();
+  const std::size_t searches = spec.levels.size() * static_cast<std::size_t>(spec.samples);
+  const int min_searches = spec.subsonic_interpolant_min_searches;
+  if (min_searches <= 0 || searches < static_cast<std::size_t>(min_searches)) {
+    why = std::to_string(searches) + " searches; the subsonic interpolant from " +
+          std::to_string(min_searches);
+    return nullptr;
+  }
+  const CascadeGeometry g = *spec.aero.geometry();
+  const double mach = *spec.aero.mach();
+  long pieces = 0;
+  for (int i = 0; i < n; ++i) {
+    pieces += 1 + static_cast<long>(
+                      resonant_frequencies(g, 2.0 * M_PI * i / n, mach, r.k_min, r.k_max).size());
+  }
+  SubsonicOptions so;
+  so.terms = spec.aero.options().terms;
+  SubsonicInterpolantOptions io;
+  io.max_evaluations =
+      static_cast<int>(std::min<long>(std::max<long>(io.max_evaluations, 120 * pieces), 1L << 30));
+  auto f = std::make_shared<const SubsonicInterpolant>(g, n, spec.tuned.blades.front().a, mach,
+                                                       r.k_min, r.k_max, so, io);
+  if (f->converged()) return f;
+  why = "the subsonic interpolant did not converge (error estimate " +
+        std::to_string(f->error_estimate()) + ")";
+  return nullptr;
+}
+
+/// A thread-safe table source for the flutter searches of the samples; `path` says which.
+AeroTableFn flutter_source(StudySpec& spec, std::string& path) {
   const FlutterRange& r = spec.flutter->range;
   const int n = spec.tuned.size();
   const double axis = spec.tuned.blades.front().a;
@@ -71,7 +111,17 @@ AeroTableFn flutter_source(StudySpec& spec) {
   if (g && spec.aero.name() == "whitehead") {
     // The façade's interpolant (AeroSource::flutter_tables builds the same one); its
     // evaluation is const, so the samples share it without a lock.
+    path = "whitehead-interpolant";
     return interpolated_whitehead_aero(*g, n, axis, r.k_min, r.k_max);
+  }
+  path = "direct";
+  if (g && spec.aero.name() == "subsonic" && spec.aero.mach().value_or(0.0) > 0.0) {
+    std::string why;
+    if (auto f = subsonic_interpolant(spec, why)) {
+      path = "subsonic-interpolant";
+      return [f](double k) { return f->table(k); };
+    }
+    path += " (" + why + ")";
   }
   AeroCache* cache = &spec.aero.flutter_tables(n, axis, r.k_min, r.k_max);
   auto mutex = std::make_shared<std::mutex>();
@@ -231,7 +281,7 @@ PreparedStudy prepare_study(const StudySpec& spec) {
     st.modes_table = s.aero.table(n, axis, s.modes->k);
     st.modes_aero = physical_aero(s.tuned, st.modes_table, s.modes->k);
   }
-  if (s.flutter) st.flutter_tables = flutter_source(s);
+  if (s.flutter) st.flutter_tables = flutter_source(s, st.flutter_tables_path);
   return st;
 }
 

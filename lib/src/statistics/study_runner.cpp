@@ -66,6 +66,7 @@ void finish_study(const PreparedStudy& study, std::vector<ItemOutput>& outputs, 
     result.blades.insert(result.blades.end(), o.blades.begin(), o.blades.end());
   }
   result.tuned_peaks = study.tuned_peaks;
+  result.flutter_tables_path = study.flutter_tables_path;
   result.threads = threads;
   result.ranks = ranks;
   std::size_t failed = 0;

@@ -67,6 +67,14 @@ struct StudySpec {
   std::optional<StudyFlutter> flutter;
   /// Decomposition of the fixed-k quantities (row_spectrum.hpp), the same for every sample.
   SpectrumBackend backend = SpectrumBackend::Lapack;
+  /// A subsonic source (AeroSource::subsonic, M > 0): with at least this many flutter searches
+  /// (levels x samples) they all read one SubsonicInterpolant (aero/subsonic_source.hpp: split
+  /// at the acoustic resonances, 1e-10 target, ~2e-12 measured against direct tables), built
+  /// once and shared by the threads without a lock; below it, or 0, or when the interpolant
+  /// does not converge, direct tables (one cache, serialised between threads). The build costs
+  /// about as much as ~12 direct searches (docs/compressible.md §7). PreparedStudy::
+  /// flutter_tables_path says which ran. Whitehead sources always read their interpolant.
+  int subsonic_interpolant_min_searches = 16;
 };
 
 /// What the per-sample callback sees (after each finished sample, from the worker thread that
@@ -98,6 +106,10 @@ struct PreparedStudy {
   PhysicalAero modes_aero;
   std::vector<BandPeak> tuned_peaks;  ///< one per response->engine_orders entry
   AeroTableFn flutter_tables;         ///< thread-safe k -> table (flutter only)
+  /// Which tables the searches read: "whitehead-interpolant", "subsonic-interpolant",
+  /// "direct" (subsonic or user tables; a sentence says why for a subsonic source), or empty
+  /// without [flutter].
+  std::string flutter_tables_path;
 };
 
 struct StudyResult : Summary {
@@ -106,6 +118,7 @@ struct StudyResult : Summary {
   std::vector<BandPeak> tuned_peaks;  ///< the tuned row's peak per engine order
   int threads = 1;                    ///< threads that ran (per rank under MPI)
   int ranks = 1;                      ///< MPI ranks that ran (run_study_mpi, study_mpi.hpp)
+  std::string flutter_tables_path;    ///< PreparedStudy::flutter_tables_path (rank 0)
   bool root = true;  ///< false on the MPI ranks other than 0 (no records there: gathered on 0)
 };
 
