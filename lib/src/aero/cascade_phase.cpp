@@ -21,6 +21,8 @@ const cdouble kI(0.0, 1.0);
 // source) is below kFarBound, as RowKernel::far_upstream_block does per source.
 constexpr double kFarBound = 1e-18;
 constexpr int kFarMaxTerms = 100000;
+// Sources per pass of the far moments' accumulation (CascadePhase::far_moments).
+constexpr int kLanes = 4;
 // Near nodes per kernel block (CascadePhase constructor): 4096 x 256 modes = 16 MB.
 constexpr int kNearBlock = 4096;
 
@@ -110,23 +112,30 @@ CascadePairs::CascadePairs(const CollocationGrid& grid, const RowKernel& kernel,
 
 CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
                            const UpstreamRule& rule, const CascadePairs& pairs)
+    : CascadePhase(grid, kernel, rule, pairs, PhasePoints(kernel, grid.x.data(), grid.M),
+                   PhasePoints(kernel, rule.x.data(), rule.size())) {}
+
+CascadePhase::CascadePhase(const CollocationGrid& grid, const RowKernel& kernel,
+                           const UpstreamRule& rule, const CascadePairs& pairs,
+                           const PhasePoints& nodes, const PhasePoints& upstream)
     : beta_(kernel.beta()), X_(rule.X), d_(kernel.offset()) {
   const int M = grid.M;
-  if (pairs.steady.sources() != M || pairs.near.targets() != rule.size()) {
-    throw std::logic_error("CascadePhase: CascadePairs of another grid or near rule");
+  if (pairs.steady.sources() != M || pairs.near.targets() != rule.size() || nodes.m.size() != M ||
+      upstream.m.size() != rule.size()) {
+    throw std::logic_error("CascadePhase: CascadePairs or PhasePoints of another grid or rule");
   }
-  const PhasePoints nodes(kernel, grid.x.data(), M), upstream(kernel, rule.x.data(), rule.size());
   Eigen::MatrixXcd K;
   pairs.steady.evaluate(kernel, nodes, nodes, K);
   // As steady_row_operator: the midpoint rule in theta (cascade_pressure.cpp).
   K *= M_PI / M;
   K += grid.isolated_steady.cast<cdouble>();
-  solve(grid, K, Eigen::MatrixXcd(0, M), &pairs.far);
+  solve(grid, K, Eigen::MatrixXcd(0, M), &pairs.far, &nodes);
   pairs.near.apply(kernel, upstream, nodes, z_, V_);  // V = K_reg z on the near nodes
 }
 
 void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0,
-                         const Eigen::MatrixXcd& near, const FarSteps* steps) {
+                         const Eigen::MatrixXcd& near, const FarSteps* steps,
+                         const PhasePoints* nodes) {
   const int M = grid.M;
   const double w = kPi / M;
   Eigen::MatrixXcd E(M, 3);
@@ -141,16 +150,21 @@ void CascadePhase::solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0
   Xm_ = w * (z_.transpose() * grid.x.cast<cdouble>());
   // V = K_reg z on the near nodes.
   V_.noalias() = near * z_;
-  far_moments(grid, steps);
+  far_moments(grid, steps, nodes);
 }
 
 BLADEROW_SIMD_CLONES
-void CascadePhase::far_moments(const CollocationGrid& grid, const FarSteps* steps) {
+void CascadePhase::far_moments(const CollocationGrid& grid, const FarSteps* steps,
+                               const PhasePoints* nodes) {
   // Far moments: e^{lambda_m D} = e^{lambda_0 D} (e^{2 pi i D/d})^m, D = X - x_q < 0,
   // lambda_m = i (beta + 2 pi m)/d, mu_m = i (beta - 2 pi m)/conj(d) (row_kernel.cpp). With
   // 1/d = (sx - i cx), sx = sin(xi)/s, cx = cos(xi)/s: e^{2 pi i D/d} = e^{2 pi D cx}
   // e^{2 pi i D sx}, e^{-2 pi i D/conj d} its conjugate, e^{lambda_0 D} = e^{beta D cx}
-  // e^{i beta D sx} and e^{mu_0 D} = e^{-beta D cx} e^{i beta D sx}.
+  // e^{i beta D sx} and e^{mu_0 D} = e^{-beta D cx} e^{i beta D sx}. With the nodes'
+  // PhasePoints (m_q = e^{beta x_q cx}, ph_q = e^{i beta x_q sx}) these are
+  // e^{beta X (cx + i sx)} conj(ph_q)/m_q and e^{beta X (-cx + i sx)} conj(ph_q) m_q: two
+  // exponentials per phase instead of three per node (|beta X cx| <= 2 pi (1 + cx): L <= s/c,
+  // upstream_rule.cpp, so no overflow).
   const int M = grid.M;
   const double gap = std::abs(d_);
   const double cx = d_.imag() / (gap * gap), sx = d_.real() / (gap * gap);
@@ -161,60 +175,85 @@ void CascadePhase::far_moments(const CollocationGrid& grid, const FarSteps* step
         std::min<double>(kFarMaxTerms, std::ceil(std::log(kFarBound) / std::log(decay))));
   }
   m_max = std::max(m_max, 1) + 1;
-  // Row-major accumulators (m_max + 1) x 3, real and imaginary parts apart.
-  const std::size_t rows = static_cast<std::size_t>(m_max) + 1;
-  std::vector<double> pr(3 * rows, 0.0), pi(3 * rows, 0.0), qr(3 * rows, 0.0), qi(3 * rows, 0.0);
+  // P to m_max, Q to m_max + 1 (the mirrored phase's P_{m_max} is conj Q_{m_max + 1},
+  // `mirrored`). Per source q (padded to whole blocks of kLanes, the padding all 0):
+  // el = e^{lambda_m D}, em = e^{mu_{m+1} D}, the step rl = e^{2 pi i D/d}, z; per m the sums
+  // over q run in kLanes partial sums (a vectorisable loop; the lanes are added at the end).
+  const int nq = (M + kLanes - 1) / kLanes * kLanes;
+  std::vector<double> state(static_cast<std::size_t>(12) * nq, 0.0);
+  double* __restrict elr = state.data();
+  double* __restrict eli = elr + nq;
+  double* __restrict emr = eli + nq;
+  double* __restrict emi = emr + nq;
+  double* __restrict rlr = emi + nq;
+  double* __restrict rli = rlr + nq;
+  double* zr = rli + nq;  // zr + j nq: Re z_j, then zi + j nq: Im z_j
+  double* zi = zr + 3 * nq;
+  const double eX = std::exp(beta_ * X_ * cx);
+  const double cX = std::cos(beta_ * X_ * sx), sX = std::sin(beta_ * X_ * sx);
   for (int q = 0; q < M; ++q) {
     const double D = X_ - grid.x(q);
-    const double eb = std::exp(beta_ * D * cx);
-    double rlr, rli;
     if (steps) {
-      rlr = steps->re[q], rli = steps->im[q];
+      rlr[q] = steps->re[q], rli[q] = steps->im[q];
     } else {
       const double e2 = std::exp(2.0 * kPi * D * cx);
-      rlr = e2 * std::cos(2.0 * kPi * D * sx), rli = e2 * std::sin(2.0 * kPi * D * sx);
+      rlr[q] = e2 * std::cos(2.0 * kPi * D * sx), rli[q] = e2 * std::sin(2.0 * kPi * D * sx);
     }
-    const double cb = std::cos(beta_ * D * sx), sb = std::sin(beta_ * D * sx);
-    double elr = eb * cb, eli = eb * sb;  // e^{lambda_0 D}
+    double eb, inv_eb, cb, sb;  // e^{beta D cx}, its inverse, e^{i beta D sx} = cb + i sb
+    if (nodes) {
+      const double pr_q = nodes->ph_re(q), pi_q = nodes->ph_im(q);
+      eb = eX * nodes->inv_m(q), inv_eb = nodes->m(q) / eX;
+      cb = cX * pr_q + sX * pi_q, sb = sX * pr_q - cX * pi_q;
+    } else {
+      eb = std::exp(beta_ * D * cx), inv_eb = 1.0 / eb;
+      cb = std::cos(beta_ * D * sx), sb = std::sin(beta_ * D * sx);
+    }
+    elr[q] = eb * cb, eli[q] = eb * sb;  // e^{lambda_0 D}
     // e^{mu_0 D} e^{-2 pi i D/conj d}: (cb + i sb)/eb times (rlr - i rli).
-    double emr = (cb * rlr + sb * rli) / eb, emi = (sb * rlr - cb * rli) / eb;
-    double zr[3], zi[3];
-    for (int j = 0; j < 3; ++j) zr[j] = z_(q, j).real(), zi[j] = z_(q, j).imag();
-    for (int j = 0; j < 3; ++j) {
-      pr[j] += elr * zr[j] - eli * zi[j];
-      pi[j] += elr * zi[j] + eli * zr[j];
-    }
-    for (int m = 1; m <= m_max; ++m) {
-      const double tr = elr * rlr - eli * rli;
-      eli = elr * rli + eli * rlr;
-      elr = tr;
-      double* __restrict Pr = pr.data() + 3 * m;
-      double* __restrict Pi = pi.data() + 3 * m;
-      double* __restrict Qr = qr.data() + 3 * m;
-      double* __restrict Qi = qi.data() + 3 * m;
-      for (int j = 0; j < 3; ++j) {
-        Pr[j] += elr * zr[j] - eli * zi[j];
-        Pi[j] += elr * zi[j] + eli * zr[j];
-        Qr[j] += emr * zr[j] - emi * zi[j];
-        Qi[j] += emr * zi[j] + emi * zr[j];
-      }
-      const double ur = emr * rlr + emi * rli;  // em *= conj(rl)
-      emi = emi * rlr - emr * rli;
-      emr = ur;
-    }
+    emr[q] = (cb * rlr[q] + sb * rli[q]) * inv_eb, emi[q] = (sb * rlr[q] - cb * rli[q]) * inv_eb;
+    for (int j = 0; j < 3; ++j) zr[j * nq + q] = z_(q, j).real(), zi[j * nq + q] = z_(q, j).imag();
   }
   P_.resize(m_max + 1, 3);
-  Q_.resize(m_max + 1, 3);
+  Q_.resize(m_max + 2, 3);
+  Q_.row(0).setZero();
   for (int m = 0; m <= m_max; ++m) {
+    // sum[c][lane]: c = Re P_mj, Im P_mj, Re Q_(m+1)j, Im Q_(m+1)j for j = 0, 1, 2.
+    double sum[12][kLanes] = {};
+    for (int q0 = 0; q0 < nq; q0 += kLanes) {
+      for (int j = 0; j < 3; ++j) {
+        const double* __restrict a = zr + j * nq + q0;
+        const double* __restrict b = zi + j * nq + q0;
+        for (int l = 0; l < kLanes; ++l) {
+          const int q = q0 + l;
+          sum[j][l] += elr[q] * a[l] - eli[q] * b[l];
+          sum[3 + j][l] += elr[q] * b[l] + eli[q] * a[l];
+          sum[6 + j][l] += emr[q] * a[l] - emi[q] * b[l];
+          sum[9 + j][l] += emr[q] * b[l] + emi[q] * a[l];
+        }
+      }
+      for (int l = 0; l < kLanes; ++l) {
+        const int q = q0 + l;
+        const double tr = elr[q] * rlr[q] - eli[q] * rli[q];  // el *= rl
+        eli[q] = elr[q] * rli[q] + eli[q] * rlr[q];
+        elr[q] = tr;
+        const double ur = emr[q] * rlr[q] + emi[q] * rli[q];  // em *= conj(rl)
+        emi[q] = emi[q] * rlr[q] - emr[q] * rli[q];
+        emr[q] = ur;
+      }
+    }
+    double total[12];
+    for (int c = 0; c < 12; ++c) {
+      total[c] = 0.0;
+      for (int l = 0; l < kLanes; ++l) total[c] += sum[c][l];
+    }
     for (int j = 0; j < 3; ++j) {
-      P_(m, j) = cdouble(pr[3 * m + j], pi[3 * m + j]);
-      Q_(m, j) = cdouble(qr[3 * m + j], qi[3 * m + j]);
+      P_(m, j) = cdouble(total[j], total[3 + j]);
+      Q_(m + 1, j) = cdouble(total[6 + j], total[9 + j]);
     }
   }
 }
 
-CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta,
-                                    const FarSteps* steps) const {
+CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta) const {
   if (grid.M != z_.rows() || !(beta > 0.0 && beta < 2.0 * kPi)) {
     throw std::logic_error("CascadePhase::mirrored: another grid or beta outside (0, 2 pi)");
   }
@@ -226,9 +265,57 @@ CascadePhase CascadePhase::mirrored(const CollocationGrid& grid, double beta,
   out.F_ = F_.conjugate();
   out.Xm_ = Xm_.conjugate();
   out.V_ = V_.conjugate();
-  out.far_moments(grid, steps);
+  // Far moments of beta' = 2 pi - beta: lambda'_m = (2 pi (m + 1) - beta)(cx + i sx) =
+  // conj(mu_{m+1}) and mu'_m = (beta + 2 pi (m - 1))(cx - i sx) = conj(lambda_{m-1}) (D real),
+  // and z' = conj z: P'_m = conj Q_{m+1}, Q'_m = conj P_{m-1}, the same sums, no exponential.
+  const Eigen::Index rows = P_.rows();  // m_max + 1; Q_ has m_max + 2
+  out.P_ = Q_.bottomRows(rows).conjugate();
+  out.Q_.resize(rows + 1, 3);
+  out.Q_.row(0).setZero();
+  out.Q_.bottomRows(rows) = P_.conjugate();
   return out;
 }
+
+namespace {
+
+// The PhasePoints of beta_r = 2 pi r/N at fixed points, r = 0, 1, 2, ... in turn, as the
+// product of two exact ones: beta_r = beta_{8a} + beta_j (r = 8a + j, 0 <= j < 8), so
+// e^{beta_r x c} = e^{beta_{8a} x c} e^{beta_j x c} (c = cos(xi)/s, and i sin(xi)/s for ph):
+// one rounding more than the direct exp/sincos, and a row needs the 7 exact sets of
+// beta_1..beta_7 plus one per 8 phases instead of one per phase.
+class RowPhasePoints {
+ public:
+  RowPhasePoints(double gap, double stagger, int blades, const double* x, int n)
+      : gap_(gap), stagger_(stagger), blades_(blades), x_(x), n_(n) {
+    for (int j = 1; j < kBase && j < blades; ++j) step_.emplace_back(beta(j), gap, stagger, x, n);
+  }
+  const PhasePoints& at(int r) {
+    const int j = r % kBase;
+    if (j == 0) {
+      base_ = std::make_unique<PhasePoints>(beta(r), gap_, stagger_, x_, n_);
+      return *base_;
+    }
+    const PhasePoints& s = step_[j - 1];
+    if (!current_) current_ = std::make_unique<PhasePoints>(*base_);
+    current_->m = base_->m * s.m;
+    current_->inv_m = base_->inv_m * s.inv_m;
+    current_->ph_re = base_->ph_re * s.ph_re - base_->ph_im * s.ph_im;
+    current_->ph_im = base_->ph_re * s.ph_im + base_->ph_im * s.ph_re;
+    return *current_;
+  }
+
+ private:
+  static constexpr int kBase = 8;
+  double beta(int r) const { return 2.0 * kPi * r / blades_; }
+  double gap_, stagger_;
+  int blades_;
+  const double* x_;
+  int n_;
+  std::vector<PhasePoints> step_;
+  std::unique_ptr<PhasePoints> base_, current_;
+};
+
+}  // namespace
 
 void for_each_row_phase(const CollocationGrid& grid, double gap_semichords, double stagger,
                         int blades, const UpstreamRule& rule,
@@ -239,15 +326,21 @@ void for_each_row_phase(const CollocationGrid& grid, double gap_semichords, doub
   if (keep_pairs) {
     pairs = std::make_unique<CascadePairs>(grid, RowKernel(gap_semichords, stagger, 0.0), rule);
   }
+  std::unique_ptr<RowPhasePoints> nodes, upstream;
+  if (keep_pairs) {
+    nodes =
+        std::make_unique<RowPhasePoints>(gap_semichords, stagger, blades, grid.x.data(), grid.M);
+    upstream = std::make_unique<RowPhasePoints>(gap_semichords, stagger, blades, rule.x.data(),
+                                                rule.size());
+  }
   for (int r = 0; 2 * r <= blades; ++r) {
     const RowKernel kernel(gap_semichords, stagger, 2.0 * kPi * r / blades);
     const CascadePhase phase =
-        keep_pairs ? CascadePhase(grid, kernel, rule, *pairs) : CascadePhase(grid, kernel, rule);
+        keep_pairs ? CascadePhase(grid, kernel, rule, *pairs, nodes->at(r), upstream->at(r))
+                   : CascadePhase(grid, kernel, rule);
     visit(r, phase);
-    if (r > 0 && 2 * r < blades) {
-      visit(blades - r, phase.mirrored(grid, 2.0 * kPi * (blades - r) / blades,
-                                       keep_pairs ? &pairs->far : nullptr));
-    }
+    if (r > 0 && 2 * r < blades)
+      visit(blades - r, phase.mirrored(grid, 2.0 * kPi * (blades - r) / blades));
   }
 }
 
@@ -272,10 +365,16 @@ CanonicalForces CascadePhase::forces(const FrequencyTerms& terms) const {
   Eigen::RowVector3cd gamma = terms.point().transpose() * z_;
   gamma.noalias() += terms.near().transpose() * V_;
   const cdouble kd = k * d_, kdb = k * std::conj(d_);
-  Eigen::RowVector3cd far = (-kI / (kd + beta_)) * P_.row(0);
+  // i/w = i conj(w)/|w|^2 in real arithmetic (no call of the run-time library's scaled complex
+  // division per term; |w| >= k s |cos xi| >= ~1e-8 in the admissible domain: no underflow).
+  auto i_over = [](cdouble w) {
+    const double n = w.real() * w.real() + w.imag() * w.imag();
+    return cdouble(w.imag() / n, w.real() / n);
+  };
+  Eigen::RowVector3cd far = -i_over(kd + beta_) * P_.row(0);
   for (int m = 1; m < P_.rows(); ++m) {
     const double bm = 2.0 * kPi * m;
-    far += (-kI / (kd + (beta_ + bm))) * P_.row(m) + (kI / (kdb + (beta_ - bm))) * Q_.row(m);
+    far += -i_over(kd + (beta_ + bm)) * P_.row(m) + i_over(kdb + (beta_ - bm)) * Q_.row(m);
   }
   gamma += terms.far_factor() * far;
 

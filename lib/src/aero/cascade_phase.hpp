@@ -95,6 +95,10 @@ class CascadePhase {
   /// The same from the row's kept pairs (built from a kernel of the same gap and stagger).
   CascadePhase(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule,
                const CascadePairs& pairs);
+  /// The same with the kernel's PhasePoints at the grid nodes and the near nodes given (a row
+  /// builds them by products, for_each_row_phase).
+  CascadePhase(const CollocationGrid& grid, const RowKernel& kernel, const UpstreamRule& rule,
+               const CascadePairs& pairs, const PhasePoints& nodes, const PhasePoints& upstream);
 
   /// Force integrals at the k of `terms` (same grid size and near rule as the constructor's;
   /// std::logic_error otherwise).
@@ -106,24 +110,24 @@ class CascadePhase {
   /// Delta, conj f_beta(z) = f_{2 pi - beta}(conj z) (row_kernel.hpp) gives K_{2 pi - beta}(Delta)
   /// = conj K_beta(Delta), so B0(2 pi - beta) = conj B0(beta) (the isolated part is real) and z_j,
   /// F_j, X_j and V_j are the conjugates of this phase's (e_j real); the far moments depend on beta
-  /// through lambda_m, mu_m and are computed anew. No LU, no kernel block: half a row's cost.
-  /// (`steps`: the row's FarSteps, or null to compute them.)
-  CascadePhase mirrored(const CollocationGrid& grid, double beta,
-                        const FarSteps* steps = nullptr) const;
+  /// through lambda_m, mu_m, which map onto this phase's mu_{m+1}, lambda_{m-1} (P'_m =
+  /// conj Q_{m+1}, Q'_m = conj P_{m-1}): no LU, no kernel block, no exponential.
+  CascadePhase mirrored(const CollocationGrid& grid, double beta) const;
 
  private:
   CascadePhase() = default;
   // From B0 and the near kernel block: z, the force integrals, V and the far moments.
+  // (`nodes`: this beta's PhasePoints at the grid nodes, or null to compute the far factors.)
   void solve(const CollocationGrid& grid, const Eigen::MatrixXcd& b0, const Eigen::MatrixXcd& near,
-             const FarSteps* steps = nullptr);
-  void far_moments(const CollocationGrid& grid, const FarSteps* steps);
+             const FarSteps* steps = nullptr, const PhasePoints* nodes = nullptr);
+  void far_moments(const CollocationGrid& grid, const FarSteps* steps, const PhasePoints* nodes);
 
   double beta_ = 0.0, X_ = 0.0;
   cdouble d_;
   Eigen::MatrixXcd z_;       // M x 3: B0^{-1} [1, x, x^2]
   Eigen::Vector3cd F_, Xm_;  // force integrals of z_j
   Eigen::MatrixXcd V_;       // near nodes x 3: regular induced velocity of z_j
-  Eigen::MatrixXcd P_, Q_;   // (m_max + 1) x 3: far moments (Q_ row 0 unused)
+  Eigen::MatrixXcd P_, Q_;   // far moments, m_max + 1 and m_max + 2 rows (Q_ row 0 unused)
 };
 
 /// Every phase beta_r = 2 pi r / N of a row (r = 0 .. N - 1, gap in semichords, stagger in

@@ -3,10 +3,49 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aero/exp_integral.hpp"
 #include "aero/gauss_legendre.hpp"
 #include "aero/isolated_upstream.hpp"
 
 namespace bladerow::detail {
+
+namespace {
+constexpr double kPi = M_PI;
+const cdouble kI(0.0, 1.0);
+}  // namespace
+
+// (A RowKernel member, defined here beside its one user, upstream_functional.)
+void RowKernel::far_upstream_block(double X, const double* sources, int n_sources, double k,
+                                   Eigen::VectorXcd& out) const {
+  // As far_upstream_integral, with lambda_m = lambda_0 + m (2 pi i/d), mu_m = mu_0 - m (2 pi i/
+  // conj d): e^{lambda_m (X - x')} = e^{lambda_0 (X - x')} (e^{2 pi i (X - x')/d})^m.
+  out.resize(n_sources);
+  const cdouble ik(0.0, k);
+  const cdouble step_l = 2.0 * kPi * kI / d_, step_m = -2.0 * kPi * kI / dbar_;
+  const cdouble lam0 = kI * beta_ / d_, mu0 = kI * beta_ / dbar_;
+  const cdouble eikx = std::exp(ik * X);
+  for (int q = 0; q < n_sources; ++q) {
+    const double D = X - sources[q];
+    const cdouble rl = std::exp(step_l * D), rm = std::exp(step_m * D);
+    const double decay = std::abs(rl);  // |e^{2 pi i D/d}| = e^{-2 pi |D| cos(xi)/s}
+    cdouble el = std::exp(lam0 * D), em = std::exp(mu0 * D) * rm;
+    cdouble series = el / ((ik + lam0) * d_);
+    double bound = 1.0;
+    for (int m = 1; m < 100000; ++m) {
+      el *= rl;
+      const cdouble lam = lam0 + static_cast<double>(m) * step_l;
+      const cdouble mu = mu0 + static_cast<double>(m) * step_m;
+      const cdouble t = el / ((ik + lam) * d_) - em / ((ik + mu) * dbar_);
+      series += t;
+      em *= rm;
+      bound *= decay;
+      if (bound < 1e-18 || std::abs(t) < 1e-17 * std::abs(series)) break;
+    }
+    const cdouble tail =
+        std::exp(ik * sources[q]) * exp_integral_e1_imag(k * (sources[q] - X)) / (2.0 * kPi);
+    out(q) = 0.5 * kI * eikx * series - tail;
+  }
+}
 
 Eigen::MatrixXcd steady_row_operator(const CollocationGrid& grid, const RowKernel& kernel) {
   const int M = grid.M;

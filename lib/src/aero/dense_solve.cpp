@@ -14,21 +14,29 @@ Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& 
   const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
   if (A.cols() != n || B.rows() != n) throw std::invalid_argument("solve_dense: shapes");
   const int cols = n + m;
-  // [A | B], column j at offset j n.
-  std::vector<double> re(static_cast<std::size_t>(n) * cols), im(re.size());
+  // [A | B], column j at offset j ld, ld = n rounded up to 4 doubles (the padding rows stay 0).
+  const int ld = (n + 3) & ~3;
+  std::vector<double> re(static_cast<std::size_t>(ld) * cols, 0.0), im(re.size(), 0.0);
   for (int j = 0; j < cols; ++j) {
     for (int i = 0; i < n; ++i) {
       const std::complex<double> v = j < n ? A(i, j) : B(i, j - n);
-      re[static_cast<std::size_t>(j) * n + i] = v.real();
-      im[static_cast<std::size_t>(j) * n + i] = v.imag();
+      re[static_cast<std::size_t>(j) * ld + i] = v.real();
+      im[static_cast<std::size_t>(j) * ld + i] = v.imag();
     }
   }
-  auto col_re = [&](int j) { return re.data() + static_cast<std::size_t>(j) * n; };
-  auto col_im = [&](int j) { return im.data() + static_cast<std::size_t>(j) * n; };
+  auto col_re = [&](int j) { return re.data() + static_cast<std::size_t>(j) * ld; };
+  auto col_im = [&](int j) { return im.data() + static_cast<std::size_t>(j) * ld; };
+  // The multipliers of the current step, 0 at and above the pivot row and in the padding: the
+  // update below runs over whole 4-row blocks from the one holding row k + 1 (rows <= k get
+  // c - 0 f = c, exactly), so its loops have no remainder. L itself is not kept (the right-hand
+  // sides are eliminated with A).
+  std::vector<double> mult_re(ld, 0.0), mult_im(ld, 0.0);
+  double* __restrict Lr = mult_re.data();
+  double* __restrict Li = mult_im.data();
 
   for (int k = 0; k < n; ++k) {
-    double* __restrict lr = col_re(k);
-    double* __restrict li = col_im(k);
+    const double* lr = col_re(k);
+    const double* li = col_im(k);
     int p = k;
     double best = std::abs(lr[k]) + std::abs(li[k]);
     for (int i = k + 1; i < n; ++i) {
@@ -45,22 +53,39 @@ Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& 
         std::swap(col_im(j)[k], col_im(j)[p]);
       }
     }
-    // Multipliers l_i = a_ik / a_kk, stored in column k below the diagonal.
+    // Multipliers l_i = a_ik / a_kk.
     const double pr = lr[k], pi = li[k], s = 1.0 / (pr * pr + pi * pi);
     const double ir = pr * s, ii = -pi * s;
+    Lr[k] = 0.0, Li[k] = 0.0;
     for (int i = k + 1; i < n; ++i) {
       const double a = lr[i], b = li[i];
-      lr[i] = a * ir - b * ii;
-      li[i] = a * ii + b * ir;
+      Lr[i] = a * ir - b * ii;
+      Li[i] = a * ii + b * ir;
     }
-    for (int j = k + 1; j < cols; ++j) {
-      double* __restrict cr = col_re(j);
-      double* __restrict ci = col_im(j);
-      const double fr = cr[k], fi = ci[k];
-      if (fr == 0.0 && fi == 0.0) continue;
-      for (int i = k + 1; i < n; ++i) {
-        cr[i] -= lr[i] * fr - li[i] * fi;
-        ci[i] -= lr[i] * fi + li[i] * fr;
+    // c_i -= l_i c_k for the columns right of k, two at a time (one load of l for both).
+    const int i0 = (k + 1) & ~3;
+    int j = k + 1;
+    for (; j + 1 < cols; j += 2) {
+      double* __restrict ar = col_re(j);
+      double* __restrict ai = col_im(j);
+      double* __restrict br = col_re(j + 1);
+      double* __restrict bi = col_im(j + 1);
+      const double fr = ar[k], fi = ai[k], gr = br[k], gi = bi[k];
+      for (int i = i0; i < ld; ++i) {
+        const double l_r = Lr[i], l_i = Li[i];
+        ar[i] -= l_r * fr - l_i * fi;
+        ai[i] -= l_r * fi + l_i * fr;
+        br[i] -= l_r * gr - l_i * gi;
+        bi[i] -= l_r * gi + l_i * gr;
+      }
+    }
+    for (; j < cols; ++j) {
+      double* __restrict ar = col_re(j);
+      double* __restrict ai = col_im(j);
+      const double fr = ar[k], fi = ai[k];
+      for (int i = i0; i < ld; ++i) {
+        ar[i] -= Lr[i] * fr - Li[i] * fi;
+        ai[i] -= Lr[i] * fi + Li[i] * fr;
       }
     }
   }

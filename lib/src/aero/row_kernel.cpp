@@ -67,23 +67,31 @@ RowKernel::RowKernel(double gap_semichords, double stagger, double beta)
   // e^{i beta z}'s coefficients with bernoulli_series() (beta-independent, computed once).
   constexpr int n_terms = kTaylorTerms + 1;
   const std::array<cdouble, kTaylorTerms + 1>& bt = bernoulli_series();
-  std::array<cdouble, n_terms> ex{};  // coefficients of e^{i beta z}
-  cdouble pb = 1.0;
-  double fact = 1.0;
-  for (int n = 0; n < n_terms; ++n) {
-    if (n > 0) fact *= n;
-    ex[n] = pb / fact;
-    pb *= cdouble(0.0, beta_);
+  // e^{i beta z} = sum_j i^j e_j z^j, e_j = beta^j/j!, and bt[n] is real for even n, -pi i for
+  // n = 1, 0 for odd n >= 3: with i^j = i^n (-1)^{(n-j)/2} the coefficient
+  // sum_j i^j e_j bt[n-j] is i^n r_n with the real r_n = sum_{j = n, n-2, ...}
+  // (-1)^{(n-j)/2} e_j bt[n-j] - pi e_{n-1} (a quarter of the complex convolution's work).
+  std::array<double, n_terms> e{};
+  double power = 1.0;
+  for (int j = 0; j < n_terms; ++j) {
+    e[j] = power;
+    power *= beta_ / (j + 1);
   }
   for (int n = 1; n < n_terms; ++n) {
-    cdouble c = 0.0;
-    for (int j = 0; j <= n; ++j) c += ex[j] * bt[n - j];
-    taylor_[n - 1] = c;
+    double r = -kPi * e[n - 1];
+    double sign = 1.0;
+    for (int j = n; j >= 0; j -= 2, sign = -sign) r += sign * e[j] * bt[n - j].real();
+    const int q = n % 4;  // i^n r, exactly
+    taylor_[n - 1] = q == 0   ? cdouble(r, 0.0)
+                     : q == 1 ? cdouble(0.0, r)
+                     : q == 2 ? cdouble(-r, 0.0)
+                              : cdouble(0.0, -r);
   }
-  cdouble inv_power = 1.0 / d_;  // d^{-(n+1)}
+  const cdouble inv_d = 1.0 / d_;
+  cdouble inv_power = inv_d;  // d^{-(n+1)}
   for (int n = 0; n < kTaylorTerms; ++n) {
     regular_taylor_[n] = -taylor_[n] * (inv_power.real() / (2.0 * kPi));
-    inv_power /= d_;
+    inv_power *= inv_d;
   }
 }
 
@@ -275,46 +283,13 @@ cdouble RowKernel::far_upstream_integral(double X, double x_source, double k) co
 
 namespace bladerow::detail {
 
-void RowKernel::far_upstream_block(double X, const double* sources, int n_sources, double k,
-                                   Eigen::VectorXcd& out) const {
-  // As far_upstream_integral, with lambda_m = lambda_0 + m (2 pi i/d), mu_m = mu_0 - m (2 pi i/
-  // conj d): e^{lambda_m (X - x')} = e^{lambda_0 (X - x')} (e^{2 pi i (X - x')/d})^m.
-  out.resize(n_sources);
-  const cdouble ik(0.0, k);
-  const cdouble step_l = 2.0 * kPi * kI / d_, step_m = -2.0 * kPi * kI / dbar_;
-  const cdouble lam0 = kI * beta_ / d_, mu0 = kI * beta_ / dbar_;
-  const cdouble eikx = std::exp(ik * X);
-  for (int q = 0; q < n_sources; ++q) {
-    const double D = X - sources[q];
-    const cdouble rl = std::exp(step_l * D), rm = std::exp(step_m * D);
-    const double decay = std::abs(rl);  // |e^{2 pi i D/d}| = e^{-2 pi |D| cos(xi)/s}
-    cdouble el = std::exp(lam0 * D), em = std::exp(mu0 * D) * rm;
-    cdouble series = el / ((ik + lam0) * d_);
-    double bound = 1.0;
-    for (int m = 1; m < 100000; ++m) {
-      el *= rl;
-      const cdouble lam = lam0 + static_cast<double>(m) * step_l;
-      const cdouble mu = mu0 + static_cast<double>(m) * step_m;
-      const cdouble t = el / ((ik + lam) * d_) - em / ((ik + mu) * dbar_);
-      series += t;
-      em *= rm;
-      bound *= decay;
-      if (bound < 1e-18 || std::abs(t) < 1e-17 * std::abs(series)) break;
-    }
-    const cdouble tail =
-        std::exp(ik * sources[q]) * exp_integral_e1_imag(k * (sources[q] - X)) / (2.0 * kPi);
-    out(q) = 0.5 * kI * eikx * series - tail;
-  }
-}
-
-}  // namespace bladerow::detail
-
-namespace bladerow::detail {
-
 PhasePoints::PhasePoints(const RowKernel& kernel, const double* x, int n)
+    : PhasePoints(kernel.beta(), kernel.gap(), kernel.stagger(), x, n) {}
+
+PhasePoints::PhasePoints(double beta, double gap, double stagger, const double* x, int n)
     : m(n), inv_m(n), ph_re(n), ph_im(n) {
-  const double bc = kernel.beta() * std::cos(kernel.stagger()) / kernel.gap();
-  const double bs = kernel.beta() * std::sin(kernel.stagger()) / kernel.gap();
+  const double bc = beta * std::cos(stagger) / gap;
+  const double bs = beta * std::sin(stagger) / gap;
   for (int i = 0; i < n; ++i) {
     m(i) = std::exp(bc * x[i]);
     inv_m(i) = 1.0 / m(i);
@@ -362,7 +337,12 @@ RowKernelPairs::RowKernelPairs(const RowKernel& kernel, const double* targets, i
         rho1_re_(i, j) = rho1_im_(i, j) = rho2_re_(i, j) = rho2_im_(i, j) = pole_(i, j) = 0.0;
         continue;
       }
-      const cdouble r1 = c1 * sb / (sb - tb[i]), r2 = c2 * sd / (sd - td[i]);
+      // c1 sb/(sb - tb) as c1 sb conj(w)/|w|^2, without the run-time library's scaled division:
+      // |sb|, |tb| <= e^{2 pi |x| cx} with |x| cx <= 1 + cx <= 26 in the admissible domain
+      // (s/c >= 0.02, near region L <= s/c), so |w|^2 < 1e143 cannot overflow.
+      const cdouble w1 = sb - tb[i], w2 = sd - td[i];
+      const cdouble r1 = (c1 * sb) * (std::conj(w1) / std::norm(w1));
+      const cdouble r2 = (c2 * sd) * (std::conj(w2) / std::norm(w2));
       rho1_re_(i, j) = r1.real(), rho1_im_(i, j) = r1.imag();
       rho2_re_(i, j) = r2.real(), rho2_im_(i, j) = r2.imag();
       pole_(i, j) = 1.0 / (2.0 * kPi * delta);
@@ -379,24 +359,20 @@ RowKernelPairs::RowKernelPairs(const RowKernel& kernel, const double* targets, i
   }
 }
 
+namespace {
+
+// One source's column of the kept closed form (RowKernelPairs::column). The pointers are
+// parameters so that __restrict holds for the vectoriser (GCC gives up on runtime alias checks
+// of eleven pointers, and restrict on local pointers is not used: the loop ran scalar).
 BLADEROW_SIMD_CLONES
-void RowKernelPairs::column(int j, const PhasePoints& targets, const PhasePoints& sources,
-                            double* re, double* im) const {
+void kept_pairs_column(int nt, double sr, double si, double sm, double sim,
+                       const double* __restrict tr, const double* __restrict ti,
+                       const double* __restrict tm, const double* __restrict tim,
+                       const double* __restrict a_re, const double* __restrict a_im,
+                       const double* __restrict b_re, const double* __restrict b_im,
+                       const double* __restrict p, double* __restrict o_re,
+                       double* __restrict o_im) {
   // e^{i beta Delta sx} = ph_t conj(ph_s), e^{beta Delta cx} = m_t / m_s.
-  const int nt = this->targets();
-  const double sr = sources.ph_re(j), si = sources.ph_im(j);
-  const double sm = sources.m(j), sim = sources.inv_m(j);
-  const double* __restrict tr = targets.ph_re.data();
-  const double* __restrict ti = targets.ph_im.data();
-  const double* __restrict tm = targets.m.data();
-  const double* __restrict tim = targets.inv_m.data();
-  const double* __restrict a_re = &rho1_re_(0, j);
-  const double* __restrict a_im = &rho1_im_(0, j);
-  const double* __restrict b_re = &rho2_re_(0, j);
-  const double* __restrict b_im = &rho2_im_(0, j);
-  const double* __restrict p = &pole_(0, j);
-  double* __restrict o_re = re;
-  double* __restrict o_im = im;
   for (int i = 0; i < nt; ++i) {
     const double phr = tr[i] * sr + ti[i] * si, phi = ti[i] * sr - tr[i] * si;
     const double up = tm[i] * sim, down = tim[i] * sm;
@@ -404,6 +380,43 @@ void RowKernelPairs::column(int j, const PhasePoints& targets, const PhasePoints
     o_re[i] = phr * vr - phi * vi + p[i];
     o_im[i] = phr * vi + phi * vr;
   }
+}
+
+// kept_pairs_column fused with acc_c += K z_c for three columns (RowKernelPairs::apply): the
+// kernel values stay in registers (each accumulator its own parameter, for __restrict).
+BLADEROW_SIMD_CLONES
+void kept_pairs_apply3(int nt, double sr, double si, double sm, double sim,
+                       const double* __restrict tr, const double* __restrict ti,
+                       const double* __restrict tm, const double* __restrict tim,
+                       const double* __restrict a_re, const double* __restrict a_im,
+                       const double* __restrict b_re, const double* __restrict b_im,
+                       const double* __restrict p, const double* __restrict zr,
+                       const double* __restrict zi, double* __restrict a0r, double* __restrict a0i,
+                       double* __restrict a1r, double* __restrict a1i, double* __restrict a2r,
+                       double* __restrict a2i) {
+  const double z0r = zr[0], z0i = zi[0], z1r = zr[1], z1i = zi[1], z2r = zr[2], z2i = zi[2];
+  for (int i = 0; i < nt; ++i) {
+    const double phr = tr[i] * sr + ti[i] * si, phi = ti[i] * sr - tr[i] * si;
+    const double up = tm[i] * sim, down = tim[i] * sm;
+    const double vr = up * a_re[i] + down * b_re[i], vi = up * a_im[i] + down * b_im[i];
+    const double kr = phr * vr - phi * vi + p[i], ki = phr * vi + phi * vr;
+    a0r[i] += kr * z0r - ki * z0i;
+    a0i[i] += kr * z0i + ki * z0r;
+    a1r[i] += kr * z1r - ki * z1i;
+    a1i[i] += kr * z1i + ki * z1r;
+    a2r[i] += kr * z2r - ki * z2i;
+    a2i[i] += kr * z2i + ki * z2r;
+  }
+}
+
+}  // namespace
+
+void RowKernelPairs::column(int j, const PhasePoints& targets, const PhasePoints& sources,
+                            double* re, double* im) const {
+  kept_pairs_column(this->targets(), sources.ph_re(j), sources.ph_im(j), sources.m(j),
+                    sources.inv_m(j), targets.ph_re.data(), targets.ph_im.data(), targets.m.data(),
+                    targets.inv_m.data(), &rho1_re_(0, j), &rho1_im_(0, j), &rho2_re_(0, j),
+                    &rho2_im_(0, j), &pole_(0, j), re, im);
 }
 
 void RowKernelPairs::near_values(const RowKernel& kernel, std::vector<double>& re,
@@ -442,36 +455,22 @@ void RowKernelPairs::evaluate(const RowKernel& kernel, const PhasePoints& target
   for (std::size_t p = 0; p < nr.size(); ++p) o[near_index_[p]] = cdouble(nr[p], ni[p]);
 }
 
-namespace {
-
-// acc_c += k z_c over n rows for the columns c of one source (z_c = zr[c] + i zi[c]).
-BLADEROW_SIMD_CLONES
-void accumulate(int n, int cols, const double* __restrict kr, const double* __restrict ki,
-                const double* zr, const double* zi, double* __restrict acc) {
-  for (int c = 0; c < cols; ++c) {
-    double* __restrict ar = acc + 2 * c * n;
-    double* __restrict ai = ar + n;
-    const double a = zr[c], b = zi[c];
-    for (int i = 0; i < n; ++i) {
-      ar[i] += kr[i] * a - ki[i] * b;
-      ai[i] += kr[i] * b + ki[i] * a;
-    }
-  }
-}
-
-}  // namespace
-
 void RowKernelPairs::apply(const RowKernel& kernel, const PhasePoints& targets,
                            const PhasePoints& sources, const Eigen::MatrixXcd& z,
                            Eigen::MatrixXcd& out) const {
   const int nt = this->targets(), ns = this->sources(), cols = static_cast<int>(z.cols());
   if (z.rows() != ns || cols > 3) throw std::logic_error("RowKernelPairs::apply: shapes");
-  std::vector<double> kr(nt), ki(nt), acc(static_cast<std::size_t>(2 * cols) * nt, 0.0);
-  double zr[3], zi[3];
+  // Three accumulated columns always (those past z.cols() with z = 0, never read).
+  std::vector<double> acc(static_cast<std::size_t>(6) * nt, 0.0);
+  double zr[3] = {}, zi[3] = {};
   for (int j = 0; j < ns; ++j) {
-    column(j, targets, sources, kr.data(), ki.data());
     for (int c = 0; c < cols; ++c) zr[c] = z(j, c).real(), zi[c] = z(j, c).imag();
-    accumulate(nt, cols, kr.data(), ki.data(), zr, zi, acc.data());
+    kept_pairs_apply3(nt, sources.ph_re(j), sources.ph_im(j), sources.m(j), sources.inv_m(j),
+                      targets.ph_re.data(), targets.ph_im.data(), targets.m.data(),
+                      targets.inv_m.data(), &rho1_re_(0, j), &rho1_im_(0, j), &rho2_re_(0, j),
+                      &rho2_im_(0, j), &pole_(0, j), zr, zi, acc.data(), acc.data() + nt,
+                      acc.data() + 2 * nt, acc.data() + 3 * nt, acc.data() + 4 * nt,
+                      acc.data() + 5 * nt);
   }
   out.resize(nt, cols);
   for (int c = 0; c < cols; ++c) {

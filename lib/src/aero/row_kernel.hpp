@@ -90,6 +90,8 @@ class RowKernel {
 struct PhasePoints {
   Eigen::ArrayXd m, inv_m, ph_re, ph_im;
   PhasePoints(const RowKernel& kernel, const double* x, int n);
+  /// The same for phase `beta` of a row of gap s (semichords) and stagger xi [rad].
+  PhasePoints(double beta, double gap, double stagger, const double* x, int n);
 };
 
 /// K_reg of one row geometry on fixed target and source points, for many beta: what does not
