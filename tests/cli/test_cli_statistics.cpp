@@ -215,26 +215,26 @@ TEST(CliStatistics, ValidateRefusesExactlyWhatRunRefuses) {
 }
 
 // A subsonic study ([aero] mach): results.json says which tables the searches read — one
-// SubsonicInterpolant from 16 searches (StudySpec::subsonic_interpolant_min_searches), direct
+// SubsonicInterpolant from 32 searches (StudySpec::subsonic_interpolant_min_searches), direct
 // tables below — and both give the same flutter speeds (the library's StudySubsonic test
 // compares the two to 1e-9; here the tool's plumbing).
 TEST(CliStatistics, SubsonicStudySaysWhichTablesItsSearchesRead) {
   const std::string flutter =
       "\n[aero]\nmach = 0.5\n\n[flutter]\nk_min = 0.3\nk_max = 1.6\nk_points = 12\n";
   std::vector<double> speeds[2];
-  for (const int samples : {16, 2}) {
+  for (const int samples : {32, 2}) {
     const std::string dir = scratch_dir("stats_subsonic");
     write_file(dir + "/case.toml", small_row(3) + kModel + flutter + "\n[statistics]\nsamples = " +
                                        std::to_string(samples) + "\nseed = 5\nlevels = [0.02]\n");
     const Result r = run_cli({"run", dir + "/case.toml", "-o", dir + "/out", "-q"});
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string json = slurp(dir + "/out/results.json");
-    const std::string want = samples == 16 ? "\"flutter_tables\": \"subsonic-interpolant\""
+    const std::string want = samples == 32 ? "\"flutter_tables\": \"subsonic-interpolant\""
                                            : "\"flutter_tables\": \"direct (2 searches";
     EXPECT_NE(json.find(want), std::string::npos) << json;
     const Table t = read_table(dir + "/out/samples.csv");
     for (std::size_t i = 0; i < 2; ++i)
-      speeds[samples == 16 ? 0 : 1].push_back(t.number(i, "value"));
+      speeds[samples == 32 ? 0 : 1].push_back(t.number(i, "value"));
   }
   for (std::size_t i = 0; i < 2; ++i) {
     if (std::isinf(speeds[1][i])) {

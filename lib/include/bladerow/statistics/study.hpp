@@ -72,9 +72,11 @@ struct StudySpec {
   /// at the acoustic resonances, 1e-10 target, ~2e-12 measured against direct tables), built
   /// once and shared by the threads without a lock; below it, or 0, or when the interpolant
   /// does not converge, direct tables (one cache, serialised between threads). The build costs
-  /// about as much as ~12 direct searches (docs/compressible.md §7). PreparedStudy::
-  /// flutter_tables_path says which ran. Whitehead sources always read their interpolant.
-  int subsonic_interpolant_min_searches = 16;
+  /// about as much as ~16 direct searches (Rotor 12, torsion, N = 56, M = 0.5, k 0.2..1.5:
+  /// build 7.9 s, a search 0.076 s on it against 0.51 s on direct tables; docs/statistics.md).
+  /// PreparedStudy::flutter_tables_path says which ran. Whitehead sources always read their
+  /// interpolant.
+  int subsonic_interpolant_min_searches = 32;
 };
 
 /// What the per-sample callback sees (after each finished sample, from the worker thread that
