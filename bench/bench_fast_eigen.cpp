@@ -36,7 +36,9 @@ EigenResult time_least_stable(benchmark::State& state, const BladeRow& row,
   return out;
 }
 
+// 0 Auto, 1 the truncated KLU one forced, 2 the circulant one forced.
 ShiftPreconditioner preconditioner_arg(std::int64_t arg) {
+  if (arg == 2) return ShiftPreconditioner::Circulant;
   return arg == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
 }
 
@@ -146,6 +148,8 @@ BENCHMARK(BM_LeastStableFast)
     ->Args({1024, 2, 0})
     ->Args({1024, 1, 0})
     ->Args({1024, 1, 1})
+    ->Args({1024, 2, 1})
+    ->Args({1024, 2, 2})
     ->Args({4096, 2, 0})
     ->Args({4096, 1, 0})
     ->Args({4096, 1, 1})

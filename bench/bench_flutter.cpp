@@ -164,20 +164,31 @@ BENCHMARK(BM_FlutterSearchCritical)
 // above 512, so Automatic takes the least-stable subset path (10 least stable modes per k by
 // shift-invert Arnoldi); only the onset crossings near the lowest speed refined. Label: the
 // status, the path and whether every k was certified.
+// range(1): 0 the all-branch search (FlutterSearchMode::Automatic), 1 the critical search
+// (the least-stable locus stopped by the frequency floor, docs/flutter.md section 3b).
 void BM_FlutterSearchLargeRandom(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const BladeRow row =
       apply_deviations(make_tuned_row(n, r12::blade(), DofModel::Coupled), BladeField::OmegaAlpha,
                        random_normal_deviations(n, 0.005, 7));
+  FlutterOptions o = search_options(EigenBackend::Automatic, false);
+  if (state.range(1) == 1) o.search = FlutterSearchMode::Critical;
   FlutterSummary s;
   for (auto _ : state) {
-    s = find_flutter(row, r12::geometry(), search_options(EigenBackend::Automatic, false));
+    s = find_flutter(row, r12::geometry(), o);
     benchmark::DoNotOptimize(s.crossings.data());
   }
   search_counters(state, s);
-  state.SetLabel(ToString(s.status) + " " + s.path + (s.certified ? " certified" : " uncertified"));
+  state.counters["stop_k"] = s.scan_stop_k;
+  state.SetLabel(ToString(s.status) + " " + s.path + " " + s.search +
+                 (s.certified ? " certified" : " uncertified"));
 }
-BENCHMARK(BM_FlutterSearchLargeRandom)->ArgName("N")->Arg(1024)->Apply(once_in_seconds);
+BENCHMARK(BM_FlutterSearchLargeRandom)
+    ->ArgNames({"N", "critical"})
+    ->Args({1024, 0})
+    ->Args({1024, 1})
+    ->Args({4096, 1})
+    ->Apply(once_in_seconds);
 
 using test::secular_strategy;
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "../flutter/flutter_rows.hpp"
 #include "bladerow/fast/least_stable_eigen.hpp"
@@ -13,6 +14,7 @@
 #include "bladerow/operators/linear_operator.hpp"
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/physical_system.hpp"
+#include "fast/least_stable_bound.hpp"
 #include "fast_cases.hpp"
 #include "flutter/spectral_model.hpp"
 
@@ -150,6 +152,36 @@ TEST(LeastStableFast, ContinuedSolvesReturnTheDenseLeastStableSet) {
   // The continuation ran (and every continued solve counts as uncertified).
   EXPECT_GT(subset->continued_solves(), 0);
   EXPECT_GE(subset->uncertified_solves(), subset->continued_solves());
+}
+
+// The frequency floor of the critical stop (fast/least_stable_bound.hpp) against the dense
+// spectrum: at every k of a grid, no eigenvalue of the row has nu_bar below it, and it is
+// tight enough to stop a search (within 5 % of the lowest nu_bar, 40 % at k = 0.05 where the
+// aerodynamics couple the waves' bending and torsion modes: kappa(V_r) ~ 12). Coupled and
+// torsion-only random rows; a row with mistuned elastic axes has no floor (-inf).
+TEST(LeastStableFast, FrequencyFloorBoundsEveryDenseEigenvalue) {
+  for (DofModel dof : {DofModel::Coupled, DofModel::TorsionOnly}) {
+    const int n = 24;
+    const BladeRow row = flutter_test::make_row(n, flutter_test::Pattern::Random, dof, 0.002);
+    AeroCache aero(test::rotor12::geometry(), n, 0.0);
+    const auto dense =
+        detail::make_spectral_model(row, make_eigen_strategy(EigenBackend::DensePhysical));
+    for (double k : make_k_grid(0.05, 3.0, 6)) {
+      const AeroTable& table = aero.table(k);
+      const double floor = detail::least_stable_nu_bar_floor(row, table);
+      double lowest = 1e300;
+      for (const ComplexFrequency& f : dense->solve(0, k, table).frequency) {
+        lowest = std::min(lowest, f.nu_bar);
+      }
+      EXPECT_LE(floor, lowest) << "k = " << k;
+      EXPECT_GE(floor, (k < 0.1 ? 0.6 : 0.95) * lowest) << "k = " << k;
+    }
+  }
+  const BladeRow axes =
+      flutter_test::make_row(12, flutter_test::Pattern::AlternatingAxis, DofModel::Coupled, 0.0);
+  AeroCache aero(test::rotor12::geometry(), 12, 0.0);
+  EXPECT_EQ(detail::least_stable_nu_bar_floor(axes, aero.table(0.5)),
+            -std::numeric_limits<double>::infinity());
 }
 
 TEST(LeastStableFast, BadOptions) {

@@ -236,5 +236,38 @@ TEST(LeastStableSearch, EqualsTheDenseSearchOrSaysUncertified) {
     EXPECT_NEAR(subset.critical()->k / dense.critical()->k, 1.0, 1e-8);
   }
 }
+// The critical search on the least-stable path (FrequencyFloorStop, critical_scan.hpp): the
+// subset's locus stopped where the Bauer-Fike frequency floor excludes a slower crossing below,
+// against the dense all-branch search over the whole range: the same V_F, k_F, and the stop
+// taken above k_min (torsion-only: V_F ~ 2.18 and the floor nu_bar ~ 0.95 stop it near
+// k = 0.32; the coupled floor is tested against the dense spectrum in tests/fast).
+TEST(LeastStableSearch, CriticalStopEqualsTheDenseAllBranchSearch) {
+  const BladeRow row = make_row(24, Pattern::Random, DofModel::TorsionOnly, 0.002);
+  AeroCache aero(r12::geometry(), 24, 0.0);
+  FlutterOptions o;
+  o.locus.k_min = 0.05;
+  o.locus.k_max = 0.8;
+  o.locus.k_points = 10;
+  o.mu_tolerance = 1e-13;
+  o.refine_all = false;
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+  o.search = FlutterSearchMode::AllBranches;
+  const FlutterSummary dense = find_flutter(row, aero, o);
+  ASSERT_EQ(dense.status, FlutterStatus::Flutter) << dense.FullReport();
+  o.locus.eigen = make_eigen_strategy(EigenBackend::LeastStable);
+  o.search = FlutterSearchMode::Critical;
+  const FlutterSummary subset = find_flutter(row, aero, o);
+  std::printf("[ LeastStable ] critical: dense V_F %.12f, subset %s, stop at k = %.4f\n",
+              dense.flutter_speed(), subset.BriefReport().c_str(), subset.scan_stop_k);
+  EXPECT_EQ(subset.path, "least-stable");
+  EXPECT_EQ(subset.search, "critical");
+  ASSERT_EQ(subset.status, FlutterStatus::Flutter) << subset.FullReport();
+  EXPECT_NEAR(subset.flutter_speed() / dense.flutter_speed(), 1.0, 1e-8);
+  EXPECT_NEAR(subset.critical()->k / dense.critical()->k, 1.0, 1e-8);
+  EXPECT_GT(subset.scan_stop_k, o.locus.k_min);  // the stop was taken
+  if (!subset.certified) {
+    EXPECT_NE(subset.BriefReport().find("UNCERTIFIED"), std::string::npos);
+  }
+}
 }  // namespace
 }  // namespace bladerow

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "fast/least_stable_bound.hpp"
 #include "flutter/crossing_refinement.hpp"
 #include "flutter/tail_certificate.hpp"
 #include "flutter/tracker.hpp"
@@ -163,6 +164,38 @@ bool certify_tail(const BladeRow& row, const SpectralModel& model, AeroCache& ae
 }
 
 }  // namespace
+
+FrequencyFloorStop::FrequencyFloorStop(const BladeRow& row, AeroCache& aero,
+                                       std::vector<double> grid)
+    : row_(row), aero_(aero), grid_(std::move(grid)) {}
+
+double FrequencyFloorStop::floor_at(double k) {
+  const auto [it, inserted] = floors_.try_emplace(k, 0.0);
+  if (inserted) {
+    it->second = least_stable_nu_bar_floor(row_, aero_.evaluate(k));
+    ++evaluations_;
+  }
+  return it->second;
+}
+
+bool FrequencyFloorStop::covers(double k, double speed) {
+  const auto at = std::find(grid_.begin(), grid_.end(), k);
+  if (at == grid_.end() || !(speed < kInf)) return false;
+  for (auto j = static_cast<std::size_t>(at - grid_.begin()); j-- > 0;) {
+    // kSubsteps sub-intervals per grid step, equal in ln k (k > 0), from the top down.
+    const double ratio = grid_[j + 1] / grid_[j];
+    double k_hi = grid_[j + 1], hi = floor_at(k_hi);
+    for (int i = kSubsteps - 1; i >= 0; --i) {
+      const double k_lo = i == 0 ? grid_[j] : grid_[j] * std::pow(ratio, double(i) / kSubsteps);
+      const double lo = floor_at(k_lo);
+      const double nu_low = std::min(lo, hi) - std::abs(lo - hi);
+      if (!(nu_low > speed * k_hi)) return false;
+      k_hi = k_lo;
+      hi = lo;
+    }
+  }
+  return true;
+}
 
 std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralModel& model,
                                             AeroCache& aero, const FlutterOptions& options,

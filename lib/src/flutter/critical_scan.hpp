@@ -21,12 +21,43 @@
 //     4, ... points, solving the retry point with vectors instead of eigenvalues only.
 // Like the all-branch search, a branch that goes unstable and back between two grid points
 // (a "bubble") is seen by neither; the certificate excludes it in the certified tail.
+#include <map>
 #include <optional>
+#include <vector>
 
 #include "bladerow/flutter/flutter_search.hpp"
 #include "flutter/mode_set.hpp"
 
 namespace bladerow::detail {
+
+/// The critical search on the least-stable subset (FlutterSearchMode::Critical on a row that
+/// takes the least-stable path; docs/flutter.md section 3b): the all-branch locus from k_max
+/// down, stopped at the first grid point k below which no eigenvalue of the row can cross
+/// slower than the best onset so far. A crossing inside a step [k_j, k_j+1] has
+/// V = nu_bar / k >= nu_bar / k_j+1 (eq. 13), and every eigenvalue's nu_bar at a grid point is
+/// at least the Bauer-Fike floor f (fast/least_stable_bound.hpp). The floor is sampled at
+/// kSubsteps + 1 points per grid step (equal in ln k) and taken to stay above
+/// nu_low = min(f_a, f_b) - |f_a - f_b| between two neighbouring samples k_a < k_b (it moves
+/// smoothly in k, as the critical scan's step rule assumes); covers() tests nu_low / k_b > V
+/// on every sub-interval below k. The floors are evaluated once per sample, from the top down
+/// and only as far as needed (a tuned symbol each: O(N d^3), no eigen-solve of the row).
+class FrequencyFloorStop {
+ public:
+  FrequencyFloorStop(const BladeRow& row, AeroCache& aero, std::vector<double> grid);
+  /// No eigenvalue of a step below the grid point k can cross at a speed <= `speed`. False
+  /// where some floor is unavailable (mistuned axes: the search then traces down to k_min).
+  bool covers(double k, double speed);
+  int evaluations() const { return evaluations_; }
+
+ private:
+  static constexpr int kSubsteps = 4;
+  double floor_at(double k);
+  const BladeRow& row_;
+  AeroCache& aero_;
+  std::vector<double> grid_;         // ascending
+  std::map<double, double> floors_;  // k -> floor, evaluated
+  int evaluations_ = 0;
+};
 
 /// The critical search on the one-group model (model.groups() == 1, every eigenvalue): a summary
 /// with status, crossings (the refined onsets, by speed), critical_index, locus_points, search,

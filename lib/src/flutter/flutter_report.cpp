@@ -33,7 +33,9 @@ std::string cost(const FlutterSummary& s) {
   if (s.search == "critical") {
     os << "; critical search: " << s.value_solves
        << " eigenvalue-only solves, scan stopped at k = " << s.scan_stop_k
-       << (s.tail_certificate ? " by the tail certificate" : " (end of grid)");
+       << (s.tail_certificate                           ? " by the tail certificate"
+           : s.scan_stop_k > s.k_min && !s.all_branches ? " by the frequency floor"
+                                                        : " (end of grid)");
   }
   return os.str();
 }

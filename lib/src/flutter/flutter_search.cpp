@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/flutter/k_grid.hpp"
 #include "flutter/critical_scan.hpp"
 #include "flutter/crossing_refinement.hpp"
 #include "flutter/tracker.hpp"
@@ -117,6 +119,15 @@ bool use_critical_scan(const detail::SpectralModel& model, const FlutterOptions&
   return false;
 }
 
+/// The least-stable subset under FlutterSearchMode::Critical: the locus with the frequency
+/// floor's stop (critical_scan.hpp, FrequencyFloorStop).
+bool subset_critical(const detail::SpectralModel& model, const FlutterOptions& options) {
+  return options.search == FlutterSearchMode::Critical && !model.all_branches() &&
+         model.path() == "least-stable";
+}
+/// The stop uses the best onset estimate times this (the refined speed is checked after).
+constexpr double kFloorStopMargin = 1.05;
+
 /// The fields every search sets the same way.
 void finish(FlutterSummary& summary, const BladeRow& row, const detail::SpectralModel& model,
             const FlutterOptions& options, AeroCache& aero, const detail::SolveCounters& counters,
@@ -169,22 +180,43 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
 
   // 1-2. Locus and brackets: a branch whose mu_bar changes class (<= 0 / > 0) over a step.
   std::vector<Bracket> brackets;
+  bool unstable_at_top = false, first_step = true;
+  double best_onset_estimate = std::numeric_limits<double>::infinity();
   auto on_step = [&](const detail::ModeSet& higher, const detail::ModeSet& lower,
                      const std::vector<int>& ids) {
     for (int b = 0; b < higher.size(); ++b) {
       const bool up = higher.frequency[static_cast<std::size_t>(b)].mu_bar > 0.0;
       const bool down = lower.frequency[static_cast<std::size_t>(b)].mu_bar > 0.0;
+      unstable_at_top = unstable_at_top || (first_step && up);
       if (up != down) {
         brackets.push_back(Bracket{ids[static_cast<std::size_t>(b)], higher.size(),
                                    detail::sample_of(lower, b), detail::sample_of(higher, b)});
+        if (down) {
+          best_onset_estimate = std::min(
+              best_onset_estimate, detail::estimate_speed(brackets.back().lo, brackets.back().hi));
+        }
       }
     }
+    first_step = false;
   };
+  // The least-stable subset's critical search (critical_scan.hpp, FrequencyFloorStop): this
+  // locus, stopped where no eigenvalue can cross slower than the best onset estimate (with a
+  // margin; checked again against the refined speed below).
+  const std::vector<double> grid = make_k_grid(options.locus.k_min, options.locus.k_max,
+                                               options.locus.k_points, options.locus.spacing);
+  std::optional<detail::FrequencyFloorStop> floor_stop;
+  detail::StopRule stop;
+  if (subset_critical(*model, options)) {
+    floor_stop.emplace(row, aero, grid);
+    stop = [&](double k) {
+      return !unstable_at_top && floor_stop->covers(k, kFloorStopMargin * best_onset_estimate);
+    };
+  }
   // Steps are halved only where an ambiguity could change a bracket (tracker.hpp), except on
   // the dense E-matrix reference path, which keeps every branch continuous as in issue 5.
   const bool stability_only = model->path() != ToString(EigenBackend::DenseEMatrix);
   detail::LocusTrace trace =
-      detail::trace_locus(*model, aero, options.locus, on_step, counters, stability_only);
+      detail::trace_locus(*model, aero, options.locus, on_step, counters, stability_only, stop);
   RootLocus& locus = trace.locus;
 
   FlutterSummary summary;
@@ -244,6 +276,18 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
         summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
   }
 
+  if (floor_stop) {
+    summary.search = "critical";
+    summary.scan_stop_k = locus.k.front();
+    // The stop was taken on the estimate: a refined critical speed it does not cover (an
+    // estimate off by more than the margin) runs the all-branch search instead.
+    if (trace.stopped && summary.critical() &&
+        !floor_stop->covers(summary.scan_stop_k, summary.critical()->speed)) {
+      FlutterOptions all = options;
+      all.search = FlutterSearchMode::AllBranches;
+      return find_flutter(row, aero, all);
+    }
+  }
   finish(summary, row, *model, options, aero, counters, aero_evaluations, aero_seconds, start);
   if (options.keep_locus) summary.locus = std::move(locus);
   return summary;

@@ -101,7 +101,8 @@ Gammas gammas_of(const std::vector<ModeSet>& sets) {
 }  // namespace
 
 LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
-                       const StepCallback& on_step, SolveCounters& counters, bool stability_only) {
+                       const StepCallback& on_step, SolveCounters& counters, bool stability_only,
+                       const StopRule& stop) {
   const double aero_start = aero.seconds();
   const SolveCounters start_counters = counters;
   const std::vector<double> grid =
@@ -172,6 +173,10 @@ LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLo
       record(locus, model, aero, next, trace.ids, flags, options.keep_modes);
       previous.emplace(current.front().k, gammas_of(current));
       current = std::move(next);
+    }
+    if (g > 0 && stop && stop(grid[g])) {
+      trace.stopped = true;
+      break;
     }
   }
 

@@ -24,7 +24,11 @@ struct LocusTrace {
   RootLocus locus;
   std::vector<std::vector<int>> ids;  ///< ids[g][i]: global branch id of group g's mode i
   std::vector<int> group_sizes;       ///< modes per group
+  bool stopped = false;               ///< `stop` ended the trace above k_min
 };
+
+/// Asked after each grid point is reached (its k): true ends the trace there.
+using StopRule = std::function<bool(double k)>;
 
 /// Traces the locus (root_locus.hpp), calling on_step (if set) for every accepted step.
 /// Options and row must be valid. Cost counters accumulate into `counters`.
@@ -36,8 +40,11 @@ struct LocusTrace {
 /// two unstable) branches may then exchange identities within a step: the brackets (sign
 /// changes along branches) are the same, the branch numbering of the locus is not continuous
 /// there. compute_root_locus keeps every branch continuous (false).
+///
+/// stop (if set) is asked at every grid point reached; when it returns true the trace ends
+/// there (LocusTrace::stopped; the locus then covers [k, k_max] only).
 LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLocusOptions& options,
                        const StepCallback& on_step, SolveCounters& counters,
-                       bool stability_only = false);
+                       bool stability_only = false, const StopRule& stop = {});
 
 }  // namespace bladerow::detail

@@ -20,8 +20,11 @@ namespace bladerow {
 ///    resolvent, bounds in the eigenbasis of one solve) proves piece by piece that no
 ///    eigenvalue is real with a speed below the best crossing, and the scan jumps over the
 ///    pieces it covers down to k_min. Needs one group holding the whole spectrum (dense-physical,
-///    secular, a user strategy, the E-matrix reference); otherwise, and when a branch is unstable
-///    at k_max, the AllBranches search runs (FlutterSummary::search says which ran).
+///    secular, a user strategy, the E-matrix reference). On the least-stable subset it is the
+///    AllBranches locus stopped at the first grid point below which a frequency floor of the
+///    whole spectrum (Bauer-Fike discs, docs/flutter.md section 3b) excludes any crossing
+///    slower than the best onset. When a branch is unstable at k_max, the AllBranches search
+///    runs (FlutterSummary::search says which ran).
 ///  * Automatic: AllBranches. (refine_all = false still returns every crossing, the others at
 ///    their linear estimates, which the app's flutter.csv reports; a caller that needs the
 ///    flutter point only, e.g. the statistics study, asks for Critical.)
