@@ -224,13 +224,15 @@ class StudyResult(Summary):
     # status, message (statistics/sample_record.hpp)
     records: dict
     threads: int
+    flutter_tables_path: str
 
 def run_study(tuned: BladeRow, geometry: CascadeGeometry, properties: Sequence[dict],
               levels: Sequence[float], samples: int, seed: int = 0,
               modes_k: Optional[float] = None,
               flutter_range: Optional[Tuple[float, float, int]] = None,
               response: Optional[Tuple[float, Sequence[int], Tuple[float, float, int]]] = None,
-              threads: int = 1, correlation: Optional[FloatArray] = None) -> StudyResult: ...
+              threads: int = 1, correlation: Optional[FloatArray] = None,
+              mach: float = 0.0) -> StudyResult: ...
 def sample_seed(seed: int, sample: int) -> int: ...
 def sample_row(tuned: BladeRow, properties: Sequence[dict], sigma: float,
                sample_seed: int) -> BladeRow: ...

@@ -78,10 +78,10 @@ StudyResult study(const BladeRow& tuned, const CascadeGeometry& geometry,
                   const py::list& properties, std::vector<double> levels, int samples,
                   std::uint64_t seed, std::optional<double> modes_k,
                   std::optional<py::tuple> flutter_range, std::optional<py::tuple> response,
-                  int threads, std::optional<Eigen::MatrixXd> correlation) {
+                  int threads, std::optional<Eigen::MatrixXd> correlation, double mach) {
   StudySpec spec;
   spec.tuned = tuned;
-  spec.aero = AeroSource::whitehead(geometry);
+  spec.aero = mach == 0.0 ? AeroSource::whitehead(geometry) : AeroSource::subsonic(geometry, mach);
   spec.model = random_model(properties, std::move(correlation));
   spec.levels = std::move(levels);
   spec.samples = samples;
@@ -116,17 +116,21 @@ level, sample, seed, quantity ('amplification', 'mu_bar', 'localisation', 'flutt
 R, k, value, blade, omega_ratio, status, message (-1 / NaN where a field does not apply;
 flutter_speed +inf: stable over the range, 0: unstable at k_max).)")
       .def_property_readonly("records", [](const StudyResult& r) { return columns(r.records); })
-      .def_readonly("threads", &StudyResult::threads);
+      .def_readonly("threads", &StudyResult::threads)
+      .def_readonly("flutter_tables_path", &StudyResult::flutter_tables_path,
+                    "The tables the flutter searches read: 'whitehead-interpolant', "
+                    "'subsonic-interpolant' (mach > 0, at least 32 searches) or 'direct (why)'.");
   m.def("run_study", &study, py::arg("tuned"), py::arg("geometry"), py::arg("properties"),
         py::arg("levels"), py::arg("samples"), py::arg("seed") = 0, py::arg("modes_k") = py::none(),
         py::arg("flutter_range") = py::none(), py::arg("response") = py::none(),
-        py::arg("threads") = 1, py::arg("correlation") = py::none(),
+        py::arg("threads") = 1, py::arg("correlation") = py::none(), py::arg("mach") = 0.0,
         R"(Sample i of level sigma: the tuned row with d_s,p = sigma sigma_ratio_p w_s,p from
 sample_seed(seed, i) alone (random_model.hpp), then the least stable mode at modes_k, the
 flutter speed over flutter_range = (k_min, k_max, points), the amplification of
 response = (k, [R, ...], (omega_min, omega_max, points)). properties: a list of dicts
 {'field', 'distribution' ('normal' | 'uniform' | 'truncated-normal'), 'scale', 'sigma_ratio',
-'truncation'}. Releases the GIL; the same records for any `threads`.)");
+'truncation'}. mach > 0: the subsonic cascade (Problem(mach=...)'s theory; ValueError
+outside [0, 1)). Releases the GIL; the same records for any `threads`.)");
   m.def("sample_seed", &sample_seed, py::arg("seed"), py::arg("sample"));
   m.def(
       "sample_row",

@@ -50,3 +50,28 @@ def test_study_errors(geometry):
         br.run_study(tuned, geometry, [{"distribution": "uniformly"}], [0.01], 2)
     bad = br.run_study(tuned, geometry, MODEL, [-0.01], 2, modes_k=1.0)
     assert bad.status == "invalid-input" and "level" in bad.message
+
+
+def test_subsonic_study_on_one_interpolant_equals_direct_tables(geometry):
+    # 32 searches read one SubsonicInterpolant; the same samples' searches on direct subsonic
+    # tables (Problem(mach=...), the facade's direct path) give the same flutter speeds.
+    tuned = rotor12_row(3, dof="coupled")
+    study = br.run_study(tuned, geometry, MODEL, [0.02], 32, seed=5,
+                         flutter_range=(0.3, 1.6, 12), mach=0.5)
+    assert study.status == "converged", study.message
+    assert study.flutter_tables_path == "subsonic-interpolant"
+    rec = study.records
+    finite = 0
+    for i in range(2):
+        row = br.sample_row(tuned, MODEL, 0.02, br.sample_seed(5, i))
+        flutter = br.solve_flutter(br.Problem(row, geometry, k_range=(0.3, 1.6, 12), mach=0.5))
+        speed = flutter.flutter_speed if flutter.flutter_speed is not None else math.inf
+        value = rec["value"][rec["sample"] == i][0]
+        assert value == pytest.approx(speed, rel=1e-7)
+        finite += math.isfinite(speed)
+    assert finite > 0
+    few = br.run_study(tuned, geometry, MODEL, [0.02], 2, seed=5, flutter_range=(0.3, 1.6, 12),
+                       mach=0.5)
+    assert few.flutter_tables_path.startswith("direct (2 searches")
+    with pytest.raises(ValueError):
+        br.run_study(tuned, geometry, MODEL, [0.02], 2, flutter_range=(0.3, 1.6, 12), mach=1.2)
