@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <vector>
 
@@ -28,6 +29,18 @@ TEST(PossioReference, MachToZeroIsTheodorsenAndSears) {
       const AeroCoefficients c = possio_coefficients(1e-6, k, a, 16, 32, 24);
       EXPECT_LT(max_relative_difference(c, isolated_airfoil(k, a)), 1e-9) << "k=" << k;
     }
+  }
+}
+
+// k -> 0: the pitching plate's lift tends to Prandtl-Glauert's 2 pi alpha / B (F = -pi k^2 l_ha),
+// the difference O(k ln k): measured |F B / (2 pi) - 1| = 8.7e-3 (M 0.5) and 1.9e-2 (M 0.8) at
+// k = 1e-3, 1.2e-3 and 2.5e-3 at k = 1e-4 (bound 4e-3).
+TEST(PossioReference, SteadyLimitIsPrandtlGlauert) {
+  for (double mach : {0.5, 0.8}) {
+    const double k = 1e-4;
+    const AeroCoefficients c = possio_coefficients(mach, k, 0.0, 16, 28, 24);
+    const std::complex<double> lift = -M_PI * k * k * c.l_ha();
+    EXPECT_LT(std::abs(lift / (2.0 * M_PI / std::sqrt(1.0 - mach * mach)) - 1.0), 4e-3);
   }
 }
 
