@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace bladerow::detail {
 
@@ -76,7 +77,16 @@ void mode_range(double beta, double s, double sigma_max, long& m_lo, long& m_hi)
   m_lo = static_cast<long>(std::floor((-sigma_max * s - beta) / kTwoPi));
   m_hi = static_cast<long>(std::ceil((sigma_max * s - beta) / kTwoPi));
   if (m_hi - m_lo > kMaxModes) {
-    throw std::runtime_error("subsonic cascade: modal sum needs too many modes");
+    // Inside check_subsonic_domain's limits, but only at gaps of ~10^3 chords and more
+    // (docs/compressible.md §8): an input error naming the field, not a failure.
+    throw std::invalid_argument("gap_chord: the subsonic cascade's modal sum needs " +
+                                std::to_string(m_hi - m_lo) + " modes (more than " +
+                                std::to_string(kMaxModes) +
+                                ") at this gap, k and M (transformed "
+                                "gap " +
+                                std::to_string(s) +
+                                " semichords); use a smaller gap_chord (an isolated "
+                                "aerofoil is the large-gap limit, docs/compressible.md §8)");
   }
 }
 
