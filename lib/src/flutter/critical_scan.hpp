@@ -50,7 +50,7 @@ class FrequencyFloorStop {
   int evaluations() const { return evaluations_; }
 
  private:
-  static constexpr int kSubsteps = 4;
+  static constexpr int kSubsteps = 2;
   double floor_at(double k);
   const BladeRow& row_;
   AeroCache& aero_;

@@ -182,6 +182,7 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   std::vector<Bracket> brackets;
   bool unstable_at_top = false, first_step = true;
   double best_onset_estimate = std::numeric_limits<double>::infinity();
+  double lowest_nu = 0.0;  // min nu_bar of the last step's lower set
   auto on_step = [&](const detail::ModeSet& higher, const detail::ModeSet& lower,
                      const std::vector<int>& ids) {
     for (int b = 0; b < higher.size(); ++b) {
@@ -198,6 +199,8 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
       }
     }
     first_step = false;
+    lowest_nu = std::numeric_limits<double>::infinity();
+    for (const ComplexFrequency& f : lower.frequency) lowest_nu = std::min(lowest_nu, f.nu_bar);
   };
   // The least-stable subset's critical search (critical_scan.hpp, FrequencyFloorStop): this
   // locus, stopped where no eigenvalue can cross slower than the best onset estimate (with a
@@ -208,8 +211,11 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   detail::StopRule stop;
   if (subset_critical(*model, options)) {
     floor_stop.emplace(row, aero, grid);
+    // The floor at k is at most the lowest nu_bar found there: where even that is below the
+    // speed's nu_bar, the step below cannot be covered (no floor is evaluated).
     stop = [&](double k) {
-      return !unstable_at_top && floor_stop->covers(k, kFloorStopMargin * best_onset_estimate);
+      const double speed = kFloorStopMargin * best_onset_estimate;
+      return !unstable_at_top && lowest_nu > speed * k && floor_stop->covers(k, speed);
     };
   }
   // Steps are halved only where an ambiguity could change a bracket (tracker.hpp), except on
