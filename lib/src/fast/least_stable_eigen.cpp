@@ -80,64 +80,6 @@ std::string LeastStableSummary::BriefReport() const {
 
 namespace {
 
-double norm2(const Eigen::MatrixXcd& a) {
-  return Eigen::JacobiSVD<Eigen::MatrixXcd>(a).singularValues()(0);
-}
-
-// ||H - H_0|| estimated without kappa(V), for any axes (the axis transforms' change of A is
-// not included): max_s ||K_s^-1 M_s - H_0|| + max_s ||K_s^-1 - K_0^-1|| max_r ||A_r||. The
-// radius used to place further shifts when no proof is available.
-double perturbation_estimate(const RowImpedance& model, const TunedSymbol& tuned) {
-  const ImpedanceBlocks& ref = tuned.reference();
-  const Eigen::MatrixXcd h0 = ref.stiffness.cwiseInverse().asDiagonal() * ref.mass;
-  const Eigen::MatrixXcd k0_inv = ref.stiffness.cwiseInverse().asDiagonal();
-  double structural = 0.0, compliance = 0.0, aero = 0.0;
-  for (int s = 0; s < model.blades(); ++s) {
-    const ImpedanceBlocks& b = model.blade(s);
-    const Eigen::MatrixXcd ks_inv = b.stiffness.cwiseInverse().asDiagonal();
-    structural = std::max(structural, norm2(ks_inv * b.mass - h0));
-    compliance = std::max(compliance, norm2(ks_inv - k0_inv));
-  }
-  for (int r = 0; r < model.blades(); ++r)
-    aero = std::max(aero, norm2(model.aero().symbol_block(r)));
-  return structural + compliance * aero;
-}
-
-// kappa(V_r) of each wave's tuned modal matrix (unit columns); +inf where singular. The
-// block-diagonal V has kappa(V) <= max_r ||V_r|| max_r ||V_r^-1||.
-std::vector<double> modal_conditions(const RowImpedance& model, const TunedSymbol& tuned,
-                                     double* kappa) {
-  double v_norm = 0.0, v_inv_norm = 0.0;
-  std::vector<double> out(static_cast<std::size_t>(model.blades()),
-                          std::numeric_limits<double>::infinity());
-  const std::vector<Eigen::MatrixXcd> p = tuned.wave_matrices();
-  for (int r = 0; r < model.blades(); ++r) {
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(p[r], true);
-    Eigen::MatrixXcd v = es.eigenvectors();
-    for (Eigen::Index j = 0; j < v.cols(); ++j) v.col(j).normalize();
-    const Eigen::FullPivLU<Eigen::MatrixXcd> lu(v);
-    if (!lu.isInvertible()) {
-      v_inv_norm = std::numeric_limits<double>::infinity();
-      continue;
-    }
-    const double a = norm2(v), b = norm2(lu.inverse());
-    out[static_cast<std::size_t>(r)] = a * b;
-    v_norm = std::max(v_norm, a);
-    v_inv_norm = std::max(v_inv_norm, b);
-  }
-  *kappa = v_norm * v_inv_norm;
-  return out;
-}
-
-// Bauer-Fike radius kappa(V) ||H - H_0|| for a common elastic axis (+inf otherwise).
-double bauer_fike_radius(const RowImpedance& model, const TunedSymbol& tuned) {
-  if (!model.common_axis()) return std::numeric_limits<double>::infinity();
-  double kappa = 0.0;
-  modal_conditions(model, tuned, &kappa);
-  if (!std::isfinite(kappa)) return std::numeric_limits<double>::infinity();
-  return kappa * perturbation_estimate(model, tuned);
-}
-
 // max of mu_bar over the closed disc D(c, rho) (harmonic: on the boundary), sampled with a
 // Lipschitz margin; +inf when the disc reaches gamma = 0.
 double max_mu_bar_on_disc(cd c, double rho) {
@@ -424,9 +366,9 @@ EigenResult least_stable_eigen(const BladeRow& row, const AeroTable& table,
   s.requested = options.count;
   const int search = std::min(
       options.search > 0 ? options.search : std::max(2 * options.count, options.count + 10), n - 2);
-  s.inclusion_radius = bauer_fike_radius(model, tuned);
+  s.inclusion_radius = detail::bauer_fike_radius(model, tuned);
   ShiftInvertSearch arnoldi(solver, options, tuned_modes, search, gamma_scale,
-                            perturbation_estimate(model, tuned), s);
+                            detail::perturbation_estimate(model, tuned), s);
   std::vector<Pair> pairs;
   if (search < options.count || n < 4) {
     s.method = LeastStableMethod::Dense;
@@ -490,88 +432,5 @@ std::optional<EigenResult> least_stable_continue(const BladeRow& row, const Aero
   if (summary != nullptr) *summary = s;
   return result;
 }
-
-namespace detail {
-
-namespace {
-// min nu_bar = Re(gamma^-1/2) (principal root) over the disc D(z, rho), bounded below in
-// closed form: |gamma| <= |z| + rho and |arg gamma| <= |arg z| + asin(rho / |z|) =: theta,
-// so nu_bar >= (|z| + rho)^-1/2 cos(theta / 2); 0 (nu_bar >= 0 always) when the disc reaches
-// gamma = 0 or the negative real axis (theta >= pi).
-double nu_bar_floor_on_disc(cd z, double rho) {
-  if (!(rho < std::abs(z))) return 0.0;
-  const double theta = std::abs(std::arg(z)) + std::asin(rho / std::abs(z));
-  if (theta >= M_PI) return 0.0;
-  return std::cos(0.5 * theta) / std::sqrt(std::abs(z) + rho);
-}
-}  // namespace
-
-// Every eigenvalue mu of H (common axis) is near an eigenvalue lambda of some tuned wave
-// matrix P_r: (H_0 - mu) x = e with ||e|| <= eps ||x|| and ||(H_0 - mu)^-1|| =
-// max_r ||(P_r - mu)^-1|| give sigma_min(P_r - mu) <= eps for some r, and then
-// |mu - lambda| <= rho_r(eps) = min(kappa_r eps, (eps + sqrt(eps^2 + 4 eps t_r)) / 2) for an
-// eigenvalue lambda of P_r, kappa_r = kappa(V_r) (Bauer-Fike) and, for d <= 2, t_r the Schur
-// departure sqrt(||P_r||_F^2 - sum |lambda_i|^2) (sigma_min >= |det| / ||P_r - mu||, so with
-// delta = the nearer eigenvalue's distance delta^2 <= eps (delta + t_r); this one stays finite
-// where two tuned modes coalesce and kappa_r blows up, e.g. Rotor 12 coupled near k = 0.06).
-// Two choices of eps:
-//  * additive: eps = ||H - H_0|| (perturbation_estimate);
-//  * relative: H = (I + D) H_0 + F with I + D = K^-1 K_0, F = K^-1 (M - M_0) (block-diagonal),
-//    so (H_0 - mu) x = mu ((I + D)^-1 - I) x - (I + D)^-1 F x: eps = eta |mu| + phi with
-//    eta = max |K_s,j / K_0,j - 1|, phi = max_s ||K_0^-1 (M_s - M_0)||, and |mu| <= |lambda| +
-//    delta: delta <= g(delta) = rho_r(eta (|lambda| + delta) + phi), g concave, so delta lies
-//    below its largest fixed point (bisection): a radius relative to lambda, whatever the size
-//    of the aerodynamic matrix (large at low k, where the additive one is useless).
-// Each mu lies in one disc of each family: the floor is the larger of the two families' minima.
-double least_stable_nu_bar_floor(const BladeRow& row, const AeroTable& table) {
-  const RowImpedance model(row, table);
-  constexpr double kNone = -std::numeric_limits<double>::infinity();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  if (!model.common_axis()) return kNone;
-  BladeRow mean_row = make_tuned_row(row.size(), detail::mean_blade(row), row.dof);
-  mean_row.omega0 = model.omega0();
-  const TunedSymbol tuned(mean_row, table);
-  double kappa = 0.0;
-  const std::vector<double> kappa_r = modal_conditions(model, tuned, &kappa);
-  const std::vector<Eigen::MatrixXcd> p = tuned.wave_matrices();
-  std::vector<double> t_r(p.size(), kInf);
-  for (std::size_t r = 0; r < p.size(); ++r) {
-    if (p[r].rows() > 2) continue;
-    const Eigen::VectorXcd l =
-        Eigen::ComplexEigenSolver<Eigen::MatrixXcd>(p[r], false).eigenvalues();
-    t_r[r] = std::sqrt(std::max(0.0, p[r].squaredNorm() - l.squaredNorm()));
-  }
-  const double spread = perturbation_estimate(model, tuned);
-  const ImpedanceBlocks& ref = tuned.reference();
-  double eta = 0.0, phi = 0.0;
-  for (int s = 0; s < model.blades(); ++s) {
-    const ImpedanceBlocks& b = model.blade(s);
-    eta = std::max(eta, (b.stiffness.cwiseQuotient(ref.stiffness).array() - 1.0).abs().maxCoeff());
-    phi = std::max(phi, norm2(ref.stiffness.cwiseInverse().asDiagonal() * (b.mass - ref.mass)));
-  }
-  double additive = kInf, relative = kInf;
-  for (const TunedMode& t : tuned.eigen()) {
-    const auto r = static_cast<std::size_t>(t.r);
-    const auto radius = [&](double eps) {
-      const double schur = 0.5 * (eps + std::sqrt(eps * eps + 4.0 * eps * t_r[r]));
-      return std::min(kappa_r[r] * eps, std::isfinite(t_r[r]) ? schur : kInf);
-    };
-    const double lambda = std::abs(t.gamma);
-    const auto g = [&](double delta) { return radius(eta * (lambda + delta) + phi); };
-    double hi = std::max(1.0, lambda);  // g(hi) < hi: g grows at most like eta < 1
-    while (g(hi) >= hi && hi < 1e6 * std::max(1.0, lambda)) hi *= 2.0;
-    double lo = 0.0;
-    for (int it = 0; it < 60 && g(hi) < hi; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (g(mid) >= mid ? lo : hi) = mid;
-    }
-    const double delta = g(hi) < hi ? hi : kInf;
-    additive = std::min(additive, nu_bar_floor_on_disc(t.gamma, radius(spread)));
-    relative = std::min(relative, nu_bar_floor_on_disc(t.gamma, delta));
-  }
-  return std::max(additive, relative);
-}
-
-}  // namespace detail
 
 }  // namespace bladerow

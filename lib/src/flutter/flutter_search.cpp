@@ -128,6 +128,29 @@ bool subset_critical(const detail::SpectralModel& model, const FlutterOptions& o
 /// The stop uses the best onset estimate times this (the refined speed is checked after).
 constexpr double kFloorStopMargin = 1.05;
 
+/// Sorts the crossings by speed and sets critical_index (the first onset) and the status
+/// (flutter_status.hpp).
+void set_critical_and_status(FlutterSummary& summary) {
+  std::stable_sort(
+      summary.crossings.begin(), summary.crossings.end(),
+      [](const FlutterCrossing& x, const FlutterCrossing& y) { return x.speed < y.speed; });
+  for (std::size_t i = 0; i < summary.crossings.size(); ++i) {
+    if (summary.crossings[i].direction == CrossingDirection::Onset) {
+      summary.critical_index = static_cast<int>(i);
+      break;
+    }
+  }
+  if (summary.crossings.empty()) {
+    summary.status = summary.unstable_at_k_max.empty() ? FlutterStatus::StableOverRange
+                                                       : FlutterStatus::UnstableOverRange;
+  } else if (!summary.unstable_at_k_max.empty() || !summary.critical_index) {
+    summary.status = FlutterStatus::UnstableAtKMax;
+  } else {
+    summary.status =
+        summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
+  }
+}
+
 /// The fields every search sets the same way.
 void finish(FlutterSummary& summary, const BladeRow& row, const detail::SpectralModel& model,
             const FlutterOptions& options, AeroCache& aero, const detail::SolveCounters& counters,
@@ -239,12 +262,7 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   auto direction_of = [](const Bracket& br) {
     return br.lo.mu_bar() > 0.0 ? CrossingDirection::Onset : CrossingDirection::Recovery;
   };
-  double lowest_onset_estimate = std::numeric_limits<double>::infinity();
-  for (const Bracket& br : brackets) {
-    if (direction_of(br) == CrossingDirection::Onset) {
-      lowest_onset_estimate = std::min(lowest_onset_estimate, detail::estimate_speed(br.lo, br.hi));
-    }
-  }
+  const double lowest_onset_estimate = best_onset_estimate;  // over the onset brackets
   for (const Bracket& br : brackets) {
     const CrossingDirection direction = direction_of(br);
     // Without refine_all: only onset brackets whose estimate is within 10 % of the lowest.
@@ -261,26 +279,7 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
     crossing.dominant_phases = dominant_phases(crossing.mode, options.dominant_phases);
     summary.crossings.push_back(std::move(crossing));
   }
-  std::stable_sort(
-      summary.crossings.begin(), summary.crossings.end(),
-      [](const FlutterCrossing& x, const FlutterCrossing& y) { return x.speed < y.speed; });
-  for (std::size_t i = 0; i < summary.crossings.size(); ++i) {
-    if (summary.crossings[i].direction == CrossingDirection::Onset) {
-      summary.critical_index = static_cast<int>(i);
-      break;
-    }
-  }
-
-  // 4. Status (flutter_status.hpp).
-  if (summary.crossings.empty()) {
-    summary.status = summary.unstable_at_k_max.empty() ? FlutterStatus::StableOverRange
-                                                       : FlutterStatus::UnstableOverRange;
-  } else if (!summary.unstable_at_k_max.empty() || !summary.critical_index) {
-    summary.status = FlutterStatus::UnstableAtKMax;
-  } else {
-    summary.status =
-        summary.critical()->converged ? FlutterStatus::Flutter : FlutterStatus::NotConverged;
-  }
+  set_critical_and_status(summary);  // 4.
 
   if (floor_stop) {
     summary.search = "critical";
