@@ -72,6 +72,23 @@ void BM_Rotor12AllPhases(benchmark::State& state) {
 }
 BENCHMARK(BM_Rotor12AllPhases)->Unit(benchmark::kMicrosecond);
 
+// (b') The same with a new k at every call (issue 11's "cold" table: nothing k-dependent of
+// the last call is reused; only the k-independent collocation grid is kept).
+void BM_Rotor12AllPhasesNewK(benchmark::State& state) {
+  const bladerow::CascadeGeometry g = rotor12();
+  double k = kRotor12K;
+  for (auto _ : state) {
+    k = k == kRotor12K ? kRotor12K * (1.0 + 1e-9) : kRotor12K;
+    std::vector<bladerow::AeroCoefficients> all =
+        bladerow::cascade_coefficients_all(g, k, kRotor12Blades, kRotor12Axis);
+    benchmark::DoNotOptimize(all.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["per_beta"] = benchmark::Counter(
+      kRotor12Blades, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Rotor12AllPhasesNewK)->Unit(benchmark::kMicrosecond);
+
 // (c) One set at the Rotor-12 stagger, k and beta for s/c = state.range(0) / 100.
 void BM_SinglePhaseByGap(benchmark::State& state) {
   const double gap_chord = 0.01 * static_cast<double>(state.range(0));
