@@ -25,10 +25,11 @@ target_compile_options(bladerow_warnings INTERFACE -Wall -Wextra -Wpedantic)
 # the compile time of the sanitizer build (lib/src/fast/least_stable_eigen.cpp: 75 s -> 26 s;
 # ASan alone 23 s), which CI's 30 minutes could no longer hold. Every other UBSan check stays.
 # ASan's use-after-scope instrumentation (a poisoned stack slot per temporary's lifetime) is off
-# for the same reason: on Eigen's expression temporaries it cost ~35 % of the sanitizer build's
-# compile time (lib/src/fast/circulant_preconditioner.cpp at -O1: 18.7-22.4 s -> 13.8 s of CPU,
-# session 10). Heap, global and stack-buffer overflows, use-after-free, double free and leaks
-# are still detected; only a stack object used after its block has ended is not.
+# for the same reason: on Eigen's expression temporaries it cost up to ~35 % of a translation
+# unit's compile (lib/src/fast/circulant_preconditioner.cpp at -O1: 18.7-22.4 s -> 13.8 s of
+# CPU, session 10); the whole sanitizer build went from ~596 s to ~559 s in CI. Heap, global and
+# stack-buffer overflows, use-after-free, double free and leaks are still detected; only a
+# stack object used after its block has ended is not.
 if(BLADEROW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=null,alignment
                       -fno-sanitize-address-use-after-scope
