@@ -7,8 +7,11 @@
 #include <complex>
 #include <vector>
 
+#include "aero/cascade_pressure.hpp"
+#include "aero/collocation_grid.hpp"
 #include "aero/row_kernel.hpp"
 #include "aero/subsonic_kernel.hpp"
+#include "aero/subsonic_system.hpp"
 #include "bladerow/aero/subsonic_cascade.hpp"
 #include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/aero/whitehead.hpp"
@@ -149,6 +152,119 @@ TEST(SubsonicKernel, TransformedRowEqualsPhysicalModes) {
         const cdouble got = std::exp(cdouble(0.0, f.mu * x)) * (f.B * dK + r(x));
         const cdouble ref = physical_gradient(s, xi, k, M, beta, x);
         EXPECT_LT(std::abs(got - ref), 1e-8 * std::abs(ref)) << M << " " << xi_deg << " " << x;
+      }
+    }
+  }
+}
+
+// The direct modal sum of docs/compressible.md (C3) mode by mode in complex arithmetic (the
+// session-7 form: each mode's Helmholtz - Laplace difference, the stable expm1 form for
+// |sigma| > 2 kappa, no recurrence, truncated at e^{-45}), without -B/(2 s'').
+cdouble direct_row_difference(const detail::SubsonicFrame& f, double beta2, double t) {
+  const double c = std::cos(f.xi2), n = std::sin(f.xi2), z = std::abs(t) * c;
+  const double st = t > 0.0 ? 1.0 : -1.0, kap = f.kappa;
+  auto factor = [&](double sigma, cdouble G) {
+    const cdouble v = cdouble(0.0, sigma * c) + G * (st * n);
+    return v * v / G;
+  };
+  const double sigma_max = std::max(1.5 * kap + 2.0 * M_PI / f.s2, 45.0 / z);
+  const long m_lo = static_cast<long>(std::floor((-sigma_max * f.s2 - beta2) / (2.0 * M_PI)));
+  const long m_hi = static_cast<long>(std::ceil((sigma_max * f.s2 - beta2) / (2.0 * M_PI)));
+  cdouble sum(0.0);
+  for (long m = m_lo; m <= m_hi; ++m) {
+    const double sigma = (beta2 + 2.0 * M_PI * m) / f.s2, as = std::abs(sigma);
+    const cdouble G = as >= kap ? cdouble(std::sqrt((as - kap) * (as + kap)), 0.0)
+                                : cdouble(0.0, std::sqrt((kap - as) * (kap + as)));
+    cdouble d;
+    if (as > 2.0 * kap) {
+      const double g = G.real(), delta = kap * kap / (as + g);
+      const cdouble dN = -delta * (sigma * sigma * c * c / (g * as) + n * n);
+      d = std::exp(-g * z) * dN + factor(sigma, as) * std::exp(-as * z) * std::expm1(delta * z);
+    } else {
+      d = std::exp(-G * z) * factor(sigma, G) - std::exp(-as * z) * factor(sigma, as);
+    }
+    sum += std::exp(cdouble(0.0, sigma * t * n)) * d;
+  }
+  return -f.B / (2.0 * f.s2) * sum;
+}
+
+// RowDifference (far modes in real arithmetic, per-phase mode constants, recurrences) against
+// the direct mode-by-mode sum: M 0.3-0.9, k 0.05-3, s/c 0.5-2, stagger 0-70 deg, chord points
+// down to 2e-3 from blade 0 (thousands of modes), one phase 1e-6 from an acoustic resonance.
+TEST(SubsonicKernel, RowDifferenceEqualsDirectModeSum) {
+  struct K {
+    double s, xi_deg, k, M, beta;
+  };
+  std::vector<K> ks = {{1.068, 55.6, 0.5, 0.7, 1.3},
+                       {1.0, 0.0, 0.05, 0.3, 2.9},
+                       {4.0, 70.0, 3.0, 0.9, 0.4},
+                       {2.0, 30.0, 1.0, 0.5, 5.5},
+                       {1.068, 55.6, 1.0, 0.7, 0.0}};
+  {  // beside a resonance: beta = beta_+ + 1e-6 at s/c 0.534, 55.6 deg, k = 1, M = 0.7
+    CascadeGeometry g;
+    g.gap_chord = 0.534;
+    g.stagger = 55.6 * M_PI / 180.0;
+    const AcousticResonances res = acoustic_resonances(g, 1.0, 0.7);
+    ks.push_back({1.068, 55.6, 1.0, 0.7, res.betas.front() + 1e-6});
+  }
+  for (const K& c : ks) {
+    const detail::SubsonicFrame f = detail::subsonic_frame(c.s, c.xi_deg * M_PI / 180.0, c.k, c.M);
+    const double b2 = f.transformed_phase(c.beta);
+    const detail::RowDifference row(f, b2);
+    std::vector<cdouble> got, ref;
+    double scale = 0.0;
+    for (double t : {-1.9, -0.7, -0.05, -2e-3, 3e-3, 0.02, 0.3, 1.2, 1.999}) {
+      got.push_back(row(t));
+      ref.push_back(direct_row_difference(f, b2, t));
+      scale = std::max(scale, std::abs(ref.back()));
+    }
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_LT(std::abs(got[i] - ref[i]), 1e-12 * scale) << c.M << " " << c.k << " " << i;
+    }
+  }
+}
+
+// The collocation pairs' series values through the kept Chebyshev basis (add_pair_values)
+// against PanelSeries::operator() at every pair (Clenshaw), on the layouts of three frames.
+TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
+  for (double M : {0.3, 0.7, 0.9}) {
+    const detail::SubsonicFrame f = detail::subsonic_frame(1.068, 55.6 * M_PI / 180.0, 0.8, M);
+    const detail::PanelLayout layout = detail::other_blades_layout(f);
+    const std::vector<double> t = detail::PanelSeries::nodes(layout.nodes, 2.0);
+    std::vector<cdouble> v(t.size());
+    for (std::size_t j = 0; j < t.size(); ++j) {
+      v[j] = cdouble(std::cos(3.0 * t[j]) / (1.5 + t[j]), std::sin(M * t[j] * t[j]));
+    }
+    const detail::PanelSeries rho = detail::PanelSeries(v, layout.nodes, 2.0).integral();
+    for (int terms : {12, 31}) {
+      const detail::CollocationGrid& grid = detail::collocation_grid(terms);
+      Eigen::VectorXcd rho0(terms);
+      for (int j = 0; j < terms; ++j) rho0(j) = cdouble(0.1 * j, -0.05 * j);
+      Eigen::MatrixXcd C = Eigen::MatrixXcd::Constant(terms, terms, cdouble(0.25, -1.0));
+      Eigen::MatrixXcd ref = C;
+      for (int j = 0; j < terms; ++j) {
+        for (int i = 0; i < terms; ++i) ref(i, j) += 0.7 * (rho(grid.x(i) - grid.x(j)) - rho0(j));
+      }
+      detail::add_pair_values(rho, layout, grid, rho0, 0.7, C);
+      EXPECT_LT((C - ref).cwiseAbs().maxCoeff(), 1e-13 * ref.cwiseAbs().maxCoeff()) << M;
+    }
+  }
+}
+
+// steady_operator (RowKernelPairs, kept per geometry) against steady_row_operator
+// (RowKernel::regular_block) for several lattices, phases and grids.
+TEST(SubsonicSystem, SteadyOperatorEqualsRowOperator) {
+  for (double s : {0.6, 1.068, 3.0}) {
+    for (double xi : {0.0, 1.1}) {
+      for (double beta : {0.0, 0.3, 3.5}) {
+        for (int terms : {16, 40}) {
+          const detail::CollocationGrid& grid = detail::collocation_grid(terms);
+          const detail::RowKernel kernel(s, xi, beta);
+          const Eigen::MatrixXcd ref = detail::steady_row_operator(grid, kernel);
+          const Eigen::MatrixXcd got = detail::steady_operator(grid, kernel);
+          EXPECT_LT((got - ref).cwiseAbs().maxCoeff(), 1e-13 * ref.cwiseAbs().maxCoeff())
+              << s << " " << xi << " " << beta << " " << terms;
+        }
       }
     }
   }

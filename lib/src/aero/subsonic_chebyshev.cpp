@@ -104,10 +104,14 @@ PanelSeries::PanelSeries(const std::vector<cdouble>& values, const std::vector<i
   offset_.assign(counts.size(), cdouble(0.0));
 }
 
-cdouble PanelSeries::operator()(double t) const {
+int PanelSeries::panel_of(double t) const {
   const int P = static_cast<int>(series_.size());
-  const int p = std::clamp(static_cast<int>(std::floor((t + L_) / (2.0 * h_))), 0, P - 1);
-  return series_[p](t + L_ - h_ * (2 * p + 1)) + offset_[p];
+  return std::clamp(static_cast<int>(std::floor((t + L_) / (2.0 * h_))), 0, P - 1);
+}
+
+cdouble PanelSeries::operator()(double t) const {
+  const int p = panel_of(t);
+  return series_[p](local(t, p)) + offset_[p];
 }
 
 PanelSeries PanelSeries::integral() const {

@@ -23,6 +23,8 @@ class ChebSeries {
   void chop(double tol);
   int size() const { return static_cast<int>(c_.size()); }
   double half_length() const { return L_; }
+  /// c_k of f(t) = sum_k c_k T_k(t / L).
+  const std::vector<std::complex<double>>& coefficients() const { return c_; }
 
  private:
   std::vector<std::complex<double>> c_;
@@ -54,6 +56,12 @@ class PanelSeries {
   /// The continuous antiderivative that vanishes at t = -L.
   PanelSeries integral() const;
   int panels() const { return static_cast<int>(series_.size()); }
+  /// The panel that operator() uses at t, and t's coordinate in it (the series' argument).
+  int panel_of(double t) const;
+  double local(double t, int panel) const { return t + L_ - h_ * (2 * panel + 1); }
+  /// Panel p's series (on [-h, h], local coordinate) and the constant added to it.
+  const ChebSeries& series(int p) const { return series_[p]; }
+  std::complex<double> offset(int p) const { return offset_[p]; }
 
  private:
   std::vector<ChebSeries> series_;            // each on [-h, h] in the panel's local coordinate

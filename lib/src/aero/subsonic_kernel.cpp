@@ -191,6 +191,9 @@ RowDifference::RowDifference(const SubsonicFrame& frame, double beta_transformed
       resonance_ = std::min(resonance_, std::abs(helmholtz_gamma(sigma, f_.kappa)) / f_.kappa);
     }
   }
+  // The far modes |sigma| > 2 kappa: m >= m_far_[0] and m <= m_far_[1].
+  m_far_[0] = static_cast<long>(std::floor((2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) + 1;
+  m_far_[1] = static_cast<long>(std::ceil((-2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) - 1;
 }
 
 cdouble RowDifference::operator()(double t) const {
@@ -201,55 +204,63 @@ cdouble RowDifference::operator()(double t) const {
   mode_range(beta_, f_.s2, sigma_max, lo, hi);
   // Modes with |sigma| <= 2 kappa directly; beyond, mode_difference's stable form with the
   // factor E = e^{i sigma t n'' - |sigma| z} by recurrence in m (far_modes).
-  const long m_up = static_cast<long>(std::floor((2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) + 1;
-  const long m_dn = static_cast<long>(std::ceil((-2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) - 1;
+  const long m_up = m_far_[0], m_dn = m_far_[1];
   cdouble sum(0.0);
   for (long m = std::max(lo, m_dn + 1); m <= std::min(hi, m_up - 1); ++m) {
     sum += mode_difference((beta_ + kTwoPi * m) / f_.s2, f_.kappa, t, c, n);
   }
-  auto far = [&](long m0, long m1, long step) {
-    if ((m1 - m0) * step < 0) return;
-    sum += far_modes(m0, (m1 - m0) * step + 1, step, t);
-  };
-  far(std::max(lo, m_up), hi, 1);
-  far(std::min(hi, m_dn), lo, -1);
+  // Side 0: m = max(lo, m_up) .. hi; side 1: m = min(hi, m_dn) down to lo.
+  const long up0 = std::max(lo, m_up), dn0 = std::min(hi, m_dn);
+  if (hi >= up0) sum += far_modes(0, up0 - m_up, hi - up0 + 1, t);
+  if (dn0 >= lo) sum += far_modes(1, m_dn - dn0, dn0 - lo + 1, t);
   return -f_.B / (2.0 * f_.s2) * sum;
 }
 
-// count far modes m0, m0 + step, ... (all on one side: sgn sigma = sgn step, |sigma| > 2 kappa)
-// at the chord point t, in real arithmetic. With delta = kappa^2/(|sigma| + g), g = Gamma:
-// the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta (c^2 |sigma|/g +
-// n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the constant
-// omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
-// recurrence in m (two interleaved chains, E_{m + 2 step} = E_m r^2).
-cdouble RowDifference::far_modes(long m0, long count, long step, double t) const {
+void RowDifference::extend_far(int side, long count) const {
+  std::vector<FarMode>& v = far_[side];
+  if (static_cast<long>(v.size()) >= count) return;
+  const double c2 = c_ * c_, n2 = n_ * n_, kap = f_.kappa, k2 = kap * kap;
+  const long step = side == 0 ? 1 : -1, m0 = m_far_[side];
+  v.reserve(static_cast<std::size_t>(std::max(count, 2 * static_cast<long>(v.size()))));
+  for (long i = static_cast<long>(v.size()); i < count; ++i) {
+    const double as = std::abs((beta_ + kTwoPi * (m0 + i * step)) / f_.s2);
+    const double g = std::sqrt((as - kap) * (as + kap)), ag = as + g;
+    const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
+    v.push_back({as, delta, -delta * (c2 * as * ag * inv + n2)});
+  }
+}
+
+// count far modes m0 + i step (m0 = m_far_[side] + first step; all on one side: sgn sigma =
+// step, |sigma| > 2 kappa) at the chord point t, in real arithmetic. With delta = kappa^2/(|sigma|
+// + g), g = Gamma: the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta
+// (c^2 |sigma|/g + n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the
+// constant omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
+// recurrence in m (two interleaved chains, E_{m + 2 step} = E_m r^2). |sigma|, delta and dN do
+// not depend on t (extend_far keeps them per phase).
+cdouble RowDifference::far_modes(int side, long first, long count, double t) const {
+  const long step = side == 0 ? 1 : -1, m0 = m_far_[side] + first * step;
+  extend_far(side, first + count);
+  const FarMode* fm = far_[side].data() + first;
   const double c = c_, n = n_, z = std::abs(t) * c;
-  const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0, k2 = f_.kappa * f_.kappa;
-  const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c, c2 = c * c, n2 = n * n;
+  const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0;
+  const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c;
   const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, ds = kTwoPi / f_.s2;
   const cdouble E0 = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
   const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n)), r2 = r * r;
   const cdouble E1 = E0 * r;
-  // Lane-parallel form (modes i and i + 1 side by side), so that the compiler may pair the two
-  // square roots and divisions.
+  // Lane-parallel form (modes i and i + 1 side by side).
   double er[2] = {E0.real(), E1.real()}, ei[2] = {E0.imag(), E1.imag()};
   double sr[2] = {0.0, 0.0}, si[2] = {0.0, 0.0};
-  const double r2r = r2.real(), r2i = r2.imag(), kap = f_.kappa;
-  auto lane = [&](double sigma, double& xr, double& xi) {
-    const double as = std::abs(sigma);
-    const double g = std::sqrt((as - kap) * (as + kap)), ag = as + g;
-    const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
-    const double dN = -delta * (c2 * as * ag * inv + n2);
-    const double em1 = expm1_fast(delta * z);
-    xr = (1.0 + em1) * dN + as * wr * em1;
-    xi = as * wi * em1;
+  const double r2r = r2.real(), r2i = r2.imag();
+  auto lane = [&](const FarMode& q, double& xr, double& xi) {
+    const double em1 = expm1_fast(q.delta * z);
+    xr = (1.0 + em1) * q.dN + q.as * wr * em1;
+    xi = q.as * wi * em1;
   };
   long i = 0;
   for (; i + 1 < count; i += 2) {
     double xr[2], xi[2];
-    for (int l = 0; l < 2; ++l) {
-      lane((beta_ + kTwoPi * (m0 + (i + l) * step)) / f_.s2, xr[l], xi[l]);
-    }
+    for (int l = 0; l < 2; ++l) lane(fm[i + l], xr[l], xi[l]);
     for (int l = 0; l < 2; ++l) {
       sr[l] += er[l] * xr[l] - ei[l] * xi[l];
       si[l] += er[l] * xi[l] + ei[l] * xr[l];
@@ -260,7 +271,7 @@ cdouble RowDifference::far_modes(long m0, long count, long step, double t) const
   }
   if (i < count) {
     double xr, xi;
-    lane((beta_ + kTwoPi * (m0 + i * step)) / f_.s2, xr, xi);
+    lane(fm[i], xr, xi);
     sr[0] += er[0] * xr - ei[0] * xi;
     si[0] += er[0] * xi + ei[0] * xr;
   }

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "aero/cascade_pressure.hpp"
+#include "aero/dense_solve.hpp"
 #include "aero/gauss_legendre.hpp"
 #include "aero/row_kernel.hpp"
 
@@ -61,6 +63,7 @@ struct IsolatedMatrices {
   int M = 0;
   Eigen::MatrixXcd C;
   Eigen::VectorXcd v;
+  Eigen::VectorXcd khat_phase;  // e^{i khat x_j}
 };
 
 const IsolatedMatrices& isolated_matrices(const SubsonicFrame& f, const IsolatedDifference& iso,
@@ -72,10 +75,12 @@ const IsolatedMatrices& isolated_matrices(const SubsonicFrame& f, const Isolated
   const Eigen::MatrixXd& W = log_weight_matrix(M);
   Eigen::VectorXcd c0(M);
   m.v.resize(M);
+  m.khat_phase.resize(M);
   for (int j = 0; j < M; ++j) {
     const double T = -1.0 - grid.x(j);
     c0(j) = w * B * iso.Sm(T) + B * W(M, j) * iso.A(T);
     const cdouble ph = std::exp(cdouble(0.0, f.khat * grid.x(j)));
+    m.khat_phase(j) = ph;
     m.v(j) = w * ph * (iso.Giso(T) - iso.Calli(T)) + W(M, j) * ph * iso.Atil(T);
   }
   m.C.resize(M, M);
@@ -122,6 +127,83 @@ const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
   return m;
 }
 
+// The other blades' series rho_oth at the collocation pairs t = x_i - x_j as a product with
+// beta-independent Chebyshev values: rho_oth(t) = sum_k c_pk T_k(u) + offset_p on the panel p
+// of t (PanelSeries::panel_of, u its local coordinate over h), so per panel a real matrix
+// T_p (its pairs x terms) times the phase's coefficients, instead of a Clenshaw recurrence per
+// pair and phase (the same sum to rounding). Per thread, the last (layout, grid).
+struct PairBasis {
+  std::vector<int> counts;  // the layout's nodes per panel
+  int M = 0;
+  std::vector<Eigen::MatrixXd> T;        // panel p: (its pairs) x (counts[p] + 1)
+  std::vector<std::vector<int>> index;   // panel p: i + M j of its pairs
+  std::vector<std::vector<int>> column;  // panel p: j of its pairs
+};
+
+const PairBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
+                            const CollocationGrid& grid) {
+  thread_local PairBasis b;
+  if (b.M == grid.M && b.counts == layout.nodes) return b;
+  const int M = grid.M, P = rho.panels();
+  b.counts = layout.nodes;
+  b.M = M;
+  b.index.assign(P, {});
+  b.column.assign(P, {});
+  std::vector<std::vector<double>> u(P);
+  for (int j = 0; j < M; ++j) {
+    for (int i = 0; i < M; ++i) {
+      const double t = grid.x(i) - grid.x(j);
+      const int p = rho.panel_of(t);
+      b.index[p].push_back(i + M * j);
+      b.column[p].push_back(j);
+      u[p].push_back(rho.local(t, p) / rho.series(p).half_length());
+    }
+  }
+  b.T.assign(P, Eigen::MatrixXd());
+  for (int p = 0; p < P; ++p) {
+    const int n = layout.nodes[p] + 1, rows = static_cast<int>(u[p].size());
+    Eigen::MatrixXd& T = b.T[p];
+    T.resize(rows, n);
+    for (int q = 0; q < rows; ++q) {
+      double tm = 1.0, tk = u[p][q];
+      T(q, 0) = 1.0;
+      if (n > 1) T(q, 1) = tk;
+      for (int k = 2; k < n; ++k) {
+        const double tn = 2.0 * u[p][q] * tk - tm;
+        tm = tk;
+        tk = tn;
+        T(q, k) = tn;
+      }
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+// C(i, j) += w (rho(x_i - x_j) - rho0(j)) through pair_basis.
+void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+                     const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C) {
+  const PairBasis& b = pair_basis(rho, layout, grid);
+  cdouble* out = C.data();
+  for (int p = 0; p < rho.panels(); ++p) {
+    const std::vector<cdouble>& c = rho.series(p).coefficients();
+    const int n = static_cast<int>(b.T[p].cols());
+    if (static_cast<int>(c.size()) != n) throw std::logic_error("pair_basis: series length");
+    Eigen::MatrixXd cr(n, 2);
+    for (int k = 0; k < n; ++k) cr(k, 0) = c[k].real(), cr(k, 1) = c[k].imag();
+    const Eigen::MatrixXd v = b.T[p] * cr;
+    const cdouble off = rho.offset(p);
+    const std::vector<int>& idx = b.index[p];
+    const std::vector<int>& col = b.column[p];
+    for (std::size_t q = 0; q < idx.size(); ++q) {
+      out[idx[q]] += w * (cdouble(v(q, 0), v(q, 1)) + off - rho0(col[q]));
+    }
+  }
+}
+
+namespace {
+
 // The Helmholtz - Laplace correction (R + e^{i khat} 1 v^T) / B of the system matrix.
 Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& iso,
                             double beta_transformed, const CollocationGrid& grid) {
@@ -148,18 +230,34 @@ Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& is
   for (int j = 0; j < M; ++j) {
     const double T = -1.0 - grid.x(j);
     rho0(j) = rho_oth(T);
-    const cdouble ph = std::exp(cdouble(0.0, f.khat * grid.x(j)));
-    v(j) = im.v(j) + w * ph * (psi_const + G_oth(T));
+    v(j) = im.v(j) + w * im.khat_phase(j) * (psi_const + G_oth(T));
   }
   Eigen::MatrixXcd C = im.C;
-  for (int j = 0; j < M; ++j) {
-    for (int i = 0; i < M; ++i) C(i, j) += w * (rho_oth(grid.x(i) - grid.x(j)) - rho0(j));
-  }
+  add_pair_values(rho_oth, kn.layout, grid, rho0, w, C);
   C += std::exp(cdouble(0.0, f.khat)) * Eigen::VectorXcd::Ones(M) * v.transpose();
   return C / B;
 }
 
 }  // namespace
+
+// S'' = steady_row_operator(grid, kernel) with the kernel block from RowKernelPairs (the
+// pairs depend on the transformed lattice and the grid only, i.e. on (geometry, M), not on k
+// or beta: per thread, the last one), as Whitehead's fast path (cascade_phase.cpp) does.
+Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& kernel) {
+  thread_local double gap = -1.0, stagger = 0.0;
+  thread_local int M = 0;
+  thread_local std::unique_ptr<RowKernelPairs> pairs;
+  if (!pairs || gap != kernel.gap() || stagger != kernel.stagger() || M != grid.M) {
+    pairs = std::make_unique<RowKernelPairs>(kernel, grid.x.data(), grid.M, grid.x.data(), grid.M);
+    gap = kernel.gap();
+    stagger = kernel.stagger();
+    M = grid.M;
+  }
+  const PhasePoints points(kernel, grid.x.data(), grid.M);
+  Eigen::MatrixXcd K;
+  pairs->evaluate(kernel, points, points, K);
+  return grid.isolated_steady.cast<cdouble>() + (M_PI / grid.M) * K;
+}
 
 Eigen::VectorXd log_weights(int M, double theta_t) {
   const CollocationGrid& grid = collocation_grid(M);
@@ -203,7 +301,7 @@ CanonicalForces subsonic_forces(const SubsonicFrame& f, const IsolatedDifference
   const CollocationGrid& grid = collocation_grid(terms);
   const int M = grid.M;
   const RowKernel kernel(f.s2, f.xi2, beta_transformed);
-  Eigen::MatrixXcd A = steady_row_operator(grid, kernel);
+  Eigen::MatrixXcd A = steady_operator(grid, kernel);
   const Eigen::VectorXcd u = upstream_functional(grid, kernel, f.khat);
   const cdouble ik(0.0, f.khat);
   A.noalias() -= (ik * std::exp(ik)) * Eigen::VectorXcd::Ones(M) * u.transpose();
@@ -216,13 +314,17 @@ CanonicalForces subsonic_forces(const SubsonicFrame& f, const IsolatedDifference
     rhs_k = f.k;
     rhs_mach = f.mach;
   }
-  const Eigen::MatrixXcd q = A.partialPivLu().solve(rhs);
+  // Gaussian elimination with |Re| + |Im| pivoting (dense_solve.hpp: Eigen's partialPivLu
+  // takes one hypot per pivot candidate, as much as the elimination at M ~ 30).
+  const Eigen::MatrixXcd q = solve_dense(A, rhs);
   if (!q.allFinite()) throw std::runtime_error("subsonic cascade: singular collocation system");
   CanonicalForces forces;
   const double w = M_PI / M;
+  Eigen::VectorXcd emu(M);
+  for (int j = 0; j < M; ++j) emu(j) = std::exp(cdouble(0.0, f.mu * grid.x(j)));
   for (int c = 0; c < 3; ++c) {
     for (int j = 0; j < M; ++j) {
-      const cdouble p = std::exp(cdouble(0.0, f.mu * grid.x(j))) * q(j, c);
+      const cdouble p = emu(j) * q(j, c);
       forces.F(c) += w * p;
       forces.X(c) += w * p * grid.x(j);
     }

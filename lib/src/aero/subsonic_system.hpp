@@ -17,6 +17,7 @@
 
 #include "aero/cascade_phase.hpp"
 #include "aero/collocation_grid.hpp"
+#include "aero/row_kernel.hpp"
 #include "aero/subsonic_kernel.hpp"
 #include "bladerow/aero/subsonic_cascade.hpp"
 
@@ -44,5 +45,16 @@ struct PanelLayout {
   std::vector<int> nodes;  ///< per panel (an odd number of panels), each even
 };
 PanelLayout other_blades_layout(const SubsonicFrame& frame);
+
+/// C(i, j) += w (rho(x_i - x_j) - rho0(j)) on the collocation grid, for a series rho on
+/// `layout` (PanelSeries::integral of a series on it: counts[p] + 1 terms per panel), as
+/// beta-independent Chebyshev values at the pairs (kept per thread) times rho's coefficients:
+/// equal to evaluating rho at each pair, to rounding.
+void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+                     const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C);
+
+/// steady_row_operator(grid, kernel) (cascade_pressure.hpp) with the kernel block from
+/// RowKernelPairs (kept per thread for the last gap, stagger and grid): equal to rounding.
+Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& kernel);
 
 }  // namespace bladerow::detail
