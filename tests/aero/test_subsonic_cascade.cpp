@@ -270,6 +270,25 @@ TEST(SubsonicSystem, SteadyOperatorEqualsRowOperator) {
   }
 }
 
+// subsonic_upstream (beta-independent parts kept, near block on RowKernelPairs) against
+// upstream_functional, several lattices, phases, frequencies (the near rule changes with k).
+TEST(SubsonicSystem, UpstreamEqualsUpstreamFunctional) {
+  for (double s : {0.6, 1.068, 3.0}) {
+    for (double xi : {0.0, 1.1}) {
+      for (double k : {0.05, 0.9, 6.0}) {
+        for (double beta : {0.0, 2.0, 5.9}) {
+          const detail::CollocationGrid& grid = detail::collocation_grid(24);
+          const detail::RowKernel kernel(s, xi, beta);
+          const Eigen::VectorXcd ref = detail::upstream_functional(grid, kernel, k);
+          const Eigen::VectorXcd got = detail::subsonic_upstream(grid, kernel, k);
+          EXPECT_LT((got - ref).cwiseAbs().maxCoeff(), 1e-13 * ref.cwiseAbs().maxCoeff())
+              << s << " " << xi << " " << k << " " << beta;
+        }
+      }
+    }
+  }
+}
+
 TEST(SubsonicCascade, MachOutsideSubsonicRangeIsRejected) {
   CascadeGeometry g;
   for (double bad : {1.0, 1.2, -0.1, std::nan("")}) {

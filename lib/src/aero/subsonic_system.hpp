@@ -53,6 +53,11 @@ PanelLayout other_blades_layout(const SubsonicFrame& frame);
 void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
                      const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C);
 
+/// upstream_functional(grid, kernel, k) (cascade_pressure.hpp; the same terms and near rule)
+/// with its beta-independent parts kept per thread for the last (k, lattice, grid): equal to
+/// rounding.
+Eigen::VectorXcd subsonic_upstream(const CollocationGrid& grid, const RowKernel& kernel, double k);
+
 /// steady_row_operator(grid, kernel) (cascade_pressure.hpp) with the kernel block from
 /// RowKernelPairs (kept per thread for the last gap, stagger and grid): equal to rounding.
 Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& kernel);
