@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "aero/simd_clones.hpp"
+
 namespace bladerow::detail {
 
 using cdouble = std::complex<double>;
@@ -14,17 +16,11 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * M_PI;
 constexpr double kEulerGamma = 0.57721566490153286061;
-constexpr double kDecay = 40.0;  // modes kept until e^{-|sigma| |t| cos xi''} < e^{-40}
+// Modes kept until e^{-|sigma| |t| cos xi''} < e^{-36} = 2.3e-16: the far sum is ~X e^{-s0 z}/
+// (1 - e^{-ds z}) with a slowly varying mode factor X, so the relative truncation is ~e^{-36}
+// (session 8: 40; the two agree to ~1e-15, test RowDifferenceEqualsDirectModeSum).
+constexpr double kDecay = 36.0;
 constexpr long kMaxModes = 400000;
-
-// e^x - 1: the far modes' argument delta z is mostly tiny; there the Taylor polynomial of
-// degree 8 (relative error below x^8/9! < 2e-18 for |x| < 0.03), else std::expm1.
-double expm1_fast(double x) {
-  if (std::abs(x) >= 0.03) return std::expm1(x);
-  constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
-                   c7 = 1.0 / 5040, c8 = 1.0 / 40320;
-  return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
-}
 
 // Gamma = sqrt(sigma^2 - kappa^2), Re >= 0; i sqrt(kappa^2 - sigma^2) on the cut-on side.
 cdouble helmholtz_gamma(double sigma, double kappa) {
@@ -217,65 +213,105 @@ cdouble RowDifference::operator()(double t) const {
 }
 
 void RowDifference::extend_far(int side, long count) const {
-  std::vector<FarMode>& v = far_[side];
-  if (static_cast<long>(v.size()) >= count) return;
+  FarModes& v = far_[side];
+  const long have = static_cast<long>(v.as.size());
+  if (have >= count) return;
   const double c2 = c_ * c_, n2 = n_ * n_, kap = f_.kappa, k2 = kap * kap;
   const long step = side == 0 ? 1 : -1, m0 = m_far_[side];
-  v.reserve(static_cast<std::size_t>(std::max(count, 2 * static_cast<long>(v.size()))));
-  for (long i = static_cast<long>(v.size()); i < count; ++i) {
+  const std::size_t cap = static_cast<std::size_t>(std::max(count, 2 * have));
+  v.as.reserve(cap);
+  v.delta.reserve(cap);
+  v.dN.reserve(cap);
+  for (long i = have; i < count; ++i) {
     const double as = std::abs((beta_ + kTwoPi * (m0 + i * step)) / f_.s2);
     const double g = std::sqrt((as - kap) * (as + kap)), ag = as + g;
     const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
-    v.push_back({as, delta, -delta * (c2 * as * ag * inv + n2)});
+    v.as.push_back(as);
+    v.delta.push_back(delta);
+    v.dN.push_back(-delta * (c2 * as * ag * inv + n2));
   }
 }
+
+namespace {
+
+// sum_i E_i X_i over the far modes i = 0 .. count - 1 of one side at one chord point, in real
+// arithmetic: X_i = (1 + em1_i) dN_i + |sigma_i| (wr + i wi) em1_i, em1_i = e^{delta_i z} - 1,
+// E_i = E_0 r^i. Every |delta_i z| < 0.03 (the caller takes the others): em1 by its Taylor
+// polynomial of degree 8 (relative error < 2e-18). Four interleaved chains E_{i+4} = E_i r^4,
+// a branch-free loop the compiler vectorises (the FMA clone: four modes per instruction).
+BLADEROW_SIMD_CLONES
+void far_sum(const double* as, const double* delta, const double* dN, long count, double z,
+             double wr, double wi, cdouble E0, cdouble r, double& out_re, double& out_im) {
+  constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
+                   c7 = 1.0 / 5040, c8 = 1.0 / 40320;
+  const cdouble r2 = r * r, r4 = r2 * r2;
+  const cdouble E1 = E0 * r, E2 = E0 * r2, E3 = E1 * r2;
+  double er[4] = {E0.real(), E1.real(), E2.real(), E3.real()};
+  double ei[4] = {E0.imag(), E1.imag(), E2.imag(), E3.imag()};
+  double sr[4] = {0.0, 0.0, 0.0, 0.0}, si[4] = {0.0, 0.0, 0.0, 0.0};
+  const double r4r = r4.real(), r4i = r4.imag();
+  long i = 0;
+  for (; i + 4 <= count; i += 4) {
+    for (int l = 0; l < 4; ++l) {
+      const double x = delta[i + l] * z;
+      const double em1 =
+          x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+      const double a = as[i + l] * em1;
+      const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
+      sr[l] += er[l] * xr - ei[l] * xi;
+      si[l] += er[l] * xi + ei[l] * xr;
+      const double t0 = er[l] * r4r - ei[l] * r4i;
+      ei[l] = er[l] * r4i + ei[l] * r4r;
+      er[l] = t0;
+    }
+  }
+  for (int l = 0; i + l < count; ++l) {  // the last count % 4 modes, chain l holds E_{i + l}
+    const double x = delta[i + l] * z;
+    const double em1 =
+        x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+    const double a = as[i + l] * em1;
+    const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
+    sr[l] += er[l] * xr - ei[l] * xi;
+    si[l] += er[l] * xi + ei[l] * xr;
+  }
+  out_re = (sr[0] + sr[1]) + (sr[2] + sr[3]);
+  out_im = (si[0] + si[1]) + (si[2] + si[3]);
+}
+
+}  // namespace
 
 // count far modes m0 + i step (m0 = m_far_[side] + first step; all on one side: sgn sigma =
 // step, |sigma| > 2 kappa) at the chord point t, in real arithmetic. With delta = kappa^2/(|sigma|
 // + g), g = Gamma: the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta
 // (c^2 |sigma|/g + n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the
 // constant omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
-// recurrence in m (two interleaved chains, E_{m + 2 step} = E_m r^2). |sigma|, delta and dN do
-// not depend on t (extend_far keeps them per phase).
+// recurrence in m. |sigma|, delta and dN do not depend on t (extend_far keeps them per phase);
+// delta falls with |sigma|, so the modes with delta z >= 0.03 (std::expm1) come first and the
+// rest go to far_sum.
 cdouble RowDifference::far_modes(int side, long first, long count, double t) const {
   const long step = side == 0 ? 1 : -1, m0 = m_far_[side] + first * step;
   extend_far(side, first + count);
-  const FarMode* fm = far_[side].data() + first;
+  const double* as = far_[side].as.data() + first;
+  const double* delta = far_[side].delta.data() + first;
+  const double* dN = far_[side].dN.data() + first;
   const double c = c_, n = n_, z = std::abs(t) * c;
   const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0;
   const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c;
   const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, ds = kTwoPi / f_.s2;
-  const cdouble E0 = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
-  const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n)), r2 = r * r;
-  const cdouble E1 = E0 * r;
-  // Lane-parallel form (modes i and i + 1 side by side).
-  double er[2] = {E0.real(), E1.real()}, ei[2] = {E0.imag(), E1.imag()};
-  double sr[2] = {0.0, 0.0}, si[2] = {0.0, 0.0};
-  const double r2r = r2.real(), r2i = r2.imag();
-  auto lane = [&](const FarMode& q, double& xr, double& xi) {
-    const double em1 = expm1_fast(q.delta * z);
-    xr = (1.0 + em1) * q.dN + q.as * wr * em1;
-    xi = q.as * wi * em1;
-  };
+  cdouble E = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
+  const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n));
+  double sr = 0.0, si = 0.0;
   long i = 0;
-  for (; i + 1 < count; i += 2) {
-    double xr[2], xi[2];
-    for (int l = 0; l < 2; ++l) lane(fm[i + l], xr[l], xi[l]);
-    for (int l = 0; l < 2; ++l) {
-      sr[l] += er[l] * xr[l] - ei[l] * xi[l];
-      si[l] += er[l] * xi[l] + ei[l] * xr[l];
-      const double t0 = er[l] * r2r - ei[l] * r2i;
-      ei[l] = er[l] * r2i + ei[l] * r2r;
-      er[l] = t0;
-    }
+  for (; i < count && delta[i] * z >= 0.03; ++i) {
+    const double em1 = std::expm1(delta[i] * z), a = as[i] * em1;
+    const double xr = (1.0 + em1) * dN[i] + a * wr, xi = a * wi;
+    sr += E.real() * xr - E.imag() * xi;
+    si += E.real() * xi + E.imag() * xr;
+    E *= r;
   }
-  if (i < count) {
-    double xr, xi;
-    lane(fm[i], xr, xi);
-    sr[0] += er[0] * xr - ei[0] * xi;
-    si[0] += er[0] * xi + ei[0] * xr;
-  }
-  return {sr[0] + sr[1], si[0] + si[1]};
+  double tr = 0.0, ti = 0.0;
+  if (i < count) far_sum(as + i, delta + i, dN + i, count - i, z, wr, wi, E, r, tr, ti);
+  return {sr + tr, si + ti};
 }
 
 cdouble RowDifference::upstream_tail() const {

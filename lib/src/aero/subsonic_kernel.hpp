@@ -74,18 +74,19 @@ class RowDifference {
  private:
   // count far modes m_far_[side] + (first + i) step, step = +1 (side 0) or -1 (side 1).
   std::complex<double> far_modes(int side, long first, long count, double t) const;
-  // The t-independent part of a far mode (|sigma| > 2 kappa): |sigma|, delta = kappa^2 /
-  // (|sigma| + Gamma) and dN (far_modes), by side and |m - m_far_[side]|; extended on demand
-  // (every chord point of one phase reuses them: the square root and the division once per mode).
-  struct FarMode {
-    double as, delta, dN;
+  // The t-independent part of the far modes (|sigma| > 2 kappa): |sigma|, delta = kappa^2 /
+  // (|sigma| + Gamma) and dN (far_modes), by side and |m - m_far_[side]|, in separate arrays;
+  // extended on demand (every chord point of one phase reuses them: the square root and the
+  // division once per mode).
+  struct FarModes {
+    std::vector<double> as, delta, dN;
   };
   void extend_far(int side, long count) const;
   SubsonicFrame f_;
   double beta_, c_, n_;  // beta', cos(xi''), sin(xi'')
   double resonance_ = 1.0;
   long m_far_[2] = {0, 0};  // the first far mode upward (side 0) and downward (side 1)
-  mutable std::vector<FarMode> far_[2];
+  mutable FarModes far_[2];
 };
 
 /// Bernstein-ellipse parameter of the point X + iY for the interval [-L, L].
