@@ -224,8 +224,9 @@ TEST(SubsonicKernel, RowDifferenceEqualsDirectModeSum) {
   }
 }
 
-// The collocation pairs' series values through the kept Chebyshev basis (add_pair_values)
-// against PanelSeries::operator() at every pair (Clenshaw), on the layouts of three frames.
+// The collocation pairs' and end points' series values through the kept Chebyshev bases
+// (add_pair_values, end_values) against PanelSeries::operator() (Clenshaw) at every point, on
+// the layouts of three frames.
 TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
   for (double M : {0.3, 0.7, 0.9}) {
     const detail::SubsonicFrame f = detail::subsonic_frame(1.068, 55.6 * M_PI / 180.0, 0.8, M);
@@ -247,6 +248,16 @@ TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
       }
       detail::add_pair_values(rho, layout, grid, rho0, 0.7, C);
       EXPECT_LT((C - ref).cwiseAbs().maxCoeff(), 1e-13 * ref.cwiseAbs().maxCoeff()) << M;
+      std::vector<cdouble> ends;
+      detail::end_values(rho, layout, grid, ends);
+      ASSERT_EQ(ends.size(), static_cast<std::size_t>(terms + 1));
+      double scale = 0.0, err = 0.0;
+      for (int j = 0; j <= terms; ++j) {
+        const cdouble r = rho(j < terms ? -1.0 - grid.x(j) : -2.0);
+        scale = std::max(scale, std::abs(r));
+        err = std::max(err, std::abs(ends[j] - r));
+      }
+      EXPECT_LT(err, 1e-13 * scale) << M;
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace bladerow::detail {
@@ -15,26 +16,44 @@ std::vector<double> ChebSeries::nodes(int n, double L) {
   return t;
 }
 
+namespace {
+
+// The interpolation matrix of n Chebyshev-Gauss points: c = D f, D(k, j) = (2/n) cos(k theta_j)
+// (row 0: 1/n), theta_j = (j + 1/2) pi / n (discrete orthogonality of T_k at the Gauss
+// points). Per thread and n (a row's phases reuse the few panel sizes of one layout).
+const std::vector<double>& interpolation_matrix(int n) {
+  thread_local std::map<int, std::vector<double>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  if (cache.size() >= 64) cache.clear();                   // bounded memory
+  std::vector<double> D(static_cast<std::size_t>(n) * n);  // column j at D[j n]
+  for (int j = 0; j < n; ++j) {
+    const double th = (j + 0.5) * M_PI / n;
+    for (int k = 0; k < n; ++k) {
+      D[static_cast<std::size_t>(j) * n + k] = (k == 0 ? 1.0 / n : 2.0 / n) * std::cos(k * th);
+    }
+  }
+  return cache.emplace(n, std::move(D)).first->second;
+}
+
+}  // namespace
+
 ChebSeries::ChebSeries(const std::vector<cdouble>& values, double L) : L_(L) {
   const int n = static_cast<int>(values.size());
   if (n < 2) throw std::invalid_argument("ChebSeries: n >= 2");
-  c_.assign(n, cdouble(0.0));
-  // c_k = (2/n) sum_j f_j cos(k theta_j), c_0 halved (discrete orthogonality of T_k at the
-  // Gauss points). The cosines by the recurrence cos((k+1)th) = 2 cos th cos k th - cos (k-1)th.
+  const std::vector<double>& D = interpolation_matrix(n);
+  // c = D f column by column (independent lanes over k: the loop vectorises).
+  std::vector<double> re(n, 0.0), im(n, 0.0);
   for (int j = 0; j < n; ++j) {
-    const double th = (j + 0.5) * M_PI / n, c1 = std::cos(th);
-    double cm = 1.0, ck = c1;
-    c_[0] += values[j];
-    if (n > 1) c_[1] += values[j] * c1;
-    for (int k = 2; k < n; ++k) {
-      const double cn = 2.0 * c1 * ck - cm;
-      cm = ck;
-      ck = cn;
-      c_[k] += values[j] * cn;
+    const double* col = D.data() + static_cast<std::size_t>(j) * n;
+    const double vr = values[j].real(), vi = values[j].imag();
+    for (int k = 0; k < n; ++k) {
+      re[k] += col[k] * vr;
+      im[k] += col[k] * vi;
     }
   }
-  c_[0] /= static_cast<double>(n);
-  for (int k = 1; k < n; ++k) c_[k] *= 2.0 / n;
+  c_.resize(n);
+  for (int k = 0; k < n; ++k) c_[k] = cdouble(re[k], im[k]);
 }
 
 cdouble ChebSeries::operator()(double t) const {

@@ -129,37 +129,29 @@ const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
   return m;
 }
 
-// The other blades' series rho_oth at the collocation pairs t = x_i - x_j as a product with
-// beta-independent Chebyshev values: rho_oth(t) = sum_k c_pk T_k(u) + offset_p on the panel p
-// of t (PanelSeries::panel_of, u its local coordinate over h), so per panel a real matrix
-// T_p (its pairs x terms) times the phase's coefficients, instead of a Clenshaw recurrence per
-// pair and phase (the same sum to rounding). Per thread, the last (layout, grid).
-struct PairBasis {
-  std::vector<int> counts;  // the layout's nodes per panel
-  int M = 0;
-  std::vector<Eigen::MatrixXd> T;        // panel p: (its pairs) x (counts[p] + 1)
-  std::vector<std::vector<int>> index;   // panel p: i + M j of its pairs
-  std::vector<std::vector<int>> column;  // panel p: j of its pairs
+// A PanelSeries on a fixed layout at a fixed set of points as products with beta-independent
+// Chebyshev values: rho(t) = sum_k c_pk T_k(u) + offset_p on the panel p of t
+// (PanelSeries::panel_of, u its local coordinate over h), so per panel a real matrix T_p (its
+// points x terms) times the series' coefficients, instead of a Clenshaw recurrence per point
+// and phase (the same sum to rounding).
+struct SeriesBasis {
+  std::vector<int> counts;              // the layout's nodes per panel
+  int M = 0;                            // the grid the points belong to
+  std::vector<Eigen::MatrixXd> T;       // panel p: (its points) x (counts[p] + 1)
+  std::vector<std::vector<int>> index;  // panel p: the points' positions in the list
 };
 
-const PairBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
-                            const CollocationGrid& grid) {
-  thread_local PairBasis b;
-  if (b.M == grid.M && b.counts == layout.nodes) return b;
-  const int M = grid.M, P = rho.panels();
+void build_basis(const PanelSeries& rho, const PanelLayout& layout, const std::vector<double>& t,
+                 int M, SeriesBasis& b) {
+  const int P = rho.panels();
   b.counts = layout.nodes;
   b.M = M;
   b.index.assign(P, {});
-  b.column.assign(P, {});
   std::vector<std::vector<double>> u(P);
-  for (int j = 0; j < M; ++j) {
-    for (int i = 0; i < M; ++i) {
-      const double t = grid.x(i) - grid.x(j);
-      const int p = rho.panel_of(t);
-      b.index[p].push_back(i + M * j);
-      b.column[p].push_back(j);
-      u[p].push_back(rho.local(t, p) / rho.series(p).half_length());
-    }
+  for (std::size_t q = 0; q < t.size(); ++q) {
+    const int p = rho.panel_of(t[q]);
+    b.index[p].push_back(static_cast<int>(q));
+    u[p].push_back(rho.local(t[q], p) / rho.series(p).half_length());
   }
   b.T.assign(P, Eigen::MatrixXd());
   for (int p = 0; p < P; ++p) {
@@ -178,6 +170,50 @@ const PairBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
       }
     }
   }
+}
+
+// rho at the basis' points, in the order of its list.
+void basis_values(const PanelSeries& rho, const SeriesBasis& b, std::vector<cdouble>& out) {
+  std::size_t total = 0;
+  for (const auto& idx : b.index) total += idx.size();
+  out.resize(total);
+  for (int p = 0; p < rho.panels(); ++p) {
+    const std::vector<cdouble>& c = rho.series(p).coefficients();
+    const int n = static_cast<int>(b.T[p].cols());
+    if (static_cast<int>(c.size()) != n) throw std::logic_error("SeriesBasis: series length");
+    Eigen::VectorXd cr(n), ci(n);
+    for (int k = 0; k < n; ++k) cr(k) = c[k].real(), ci(k) = c[k].imag();
+    // Two matrix-vector products (a 2-column product would pack T each time).
+    const Eigen::VectorXd vr = b.T[p] * cr, vi = b.T[p] * ci;
+    const cdouble off = rho.offset(p);
+    const std::vector<int>& idx = b.index[p];
+    for (std::size_t q = 0; q < idx.size(); ++q) out[idx[q]] = cdouble(vr(q), vi(q)) + off;
+  }
+}
+
+// Per thread, the last (layout, grid): the pairs x_i - x_j (position i + M j) and the points
+// T_j = -1 - x_j (position j) followed by -2 (position M).
+const SeriesBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
+                              const CollocationGrid& grid) {
+  thread_local SeriesBasis b;
+  if (b.M == grid.M && b.counts == layout.nodes) return b;
+  const int M = grid.M;
+  std::vector<double> t(static_cast<std::size_t>(M) * M);
+  for (int j = 0; j < M; ++j) {
+    for (int i = 0; i < M; ++i) t[i + static_cast<std::size_t>(M) * j] = grid.x(i) - grid.x(j);
+  }
+  build_basis(rho, layout, t, M, b);
+  return b;
+}
+
+const SeriesBasis& end_basis(const PanelSeries& rho, const PanelLayout& layout,
+                             const CollocationGrid& grid) {
+  thread_local SeriesBasis b;
+  if (b.M == grid.M && b.counts == layout.nodes) return b;
+  std::vector<double> t(grid.M + 1);
+  for (int j = 0; j < grid.M; ++j) t[j] = -1.0 - grid.x(j);
+  t[grid.M] = -2.0;
+  build_basis(rho, layout, t, grid.M, b);
   return b;
 }
 
@@ -186,23 +222,17 @@ const PairBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
 // C(i, j) += w (rho(x_i - x_j) - rho0(j)) through pair_basis.
 void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
                      const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C) {
-  const PairBasis& b = pair_basis(rho, layout, grid);
-  cdouble* out = C.data();
-  for (int p = 0; p < rho.panels(); ++p) {
-    const std::vector<cdouble>& c = rho.series(p).coefficients();
-    const int n = static_cast<int>(b.T[p].cols());
-    if (static_cast<int>(c.size()) != n) throw std::logic_error("pair_basis: series length");
-    Eigen::VectorXd cr(n), ci(n);
-    for (int k = 0; k < n; ++k) cr(k) = c[k].real(), ci(k) = c[k].imag();
-    // Two matrix-vector products (a 2-column product would pack T each time).
-    const Eigen::VectorXd vr = b.T[p] * cr, vi = b.T[p] * ci;
-    const cdouble off = rho.offset(p);
-    const std::vector<int>& idx = b.index[p];
-    const std::vector<int>& col = b.column[p];
-    for (std::size_t q = 0; q < idx.size(); ++q) {
-      out[idx[q]] += w * (cdouble(vr(q), vi(q)) + off - rho0(col[q]));
-    }
+  thread_local std::vector<cdouble> v;
+  basis_values(rho, pair_basis(rho, layout, grid), v);
+  const int M = grid.M;
+  for (int j = 0; j < M; ++j) {
+    for (int i = 0; i < M; ++i) C(i, j) += w * (v[i + static_cast<std::size_t>(M) * j] - rho0(j));
   }
+}
+
+void end_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+                std::vector<std::complex<double>>& out) {
+  basis_values(rho, end_basis(rho, layout, grid), out);
 }
 
 namespace {
@@ -224,16 +254,18 @@ Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& is
   }
   const PanelSeries rho_oth = PanelSeries(vals, kn.layout.nodes, L).integral();
   const PanelSeries G_oth = PanelSeries(gvals, kn.layout.nodes, L).integral();
+  std::vector<cdouble> rho_end, G_end;  // at T_j = -1 - x_j, then at -2
+  end_values(rho_oth, kn.layout, grid, rho_end);
+  end_values(G_oth, kn.layout, grid, G_end);
   const cdouble psi2 = row.upstream_tail();
   const cdouble psi_const =
-      psi2 - iso.Atil(-2.0) * std::log(2.0) + iso.Calli(-2.0) - iso.Giso(-2.0) - G_oth(-2.0);
+      psi2 - iso.Atil(-2.0) * std::log(2.0) + iso.Calli(-2.0) - iso.Giso(-2.0) - G_end[M];
 
   const IsolatedMatrices& im = isolated_matrices(f, iso, grid);
   Eigen::VectorXcd rho0(M), v(M);
   for (int j = 0; j < M; ++j) {
-    const double T = -1.0 - grid.x(j);
-    rho0(j) = rho_oth(T);
-    v(j) = im.v(j) + w * im.khat_phase(j) * (psi_const + G_oth(T));
+    rho0(j) = rho_end[j];
+    v(j) = im.v(j) + w * im.khat_phase(j) * (psi_const + G_end[j]);
   }
   Eigen::MatrixXcd C = im.C;
   add_pair_values(rho_oth, kn.layout, grid, rho0, w, C);

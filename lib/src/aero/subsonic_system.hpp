@@ -53,6 +53,10 @@ PanelLayout other_blades_layout(const SubsonicFrame& frame);
 void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
                      const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C);
 
+/// rho at T_j = -1 - x_j (out[j], j < M) and at -2 (out[M]), by the same kept basis.
+void end_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+                std::vector<std::complex<double>>& out);
+
 /// upstream_functional(grid, kernel, k) (cascade_pressure.hpp; the same terms and near rule)
 /// with its beta-independent parts kept per thread for the last (k, lattice, grid): equal to
 /// rounding.
