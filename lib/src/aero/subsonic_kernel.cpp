@@ -47,11 +47,13 @@ cdouble mode_difference(double sigma, double kappa, double t, double c, double n
     const cdouble dN = -delta * (sigma * sigma * c * c / (g * as) + n * n);
     const cdouble NL = mode_factor(sigma, cdouble(as, 0.0), c, n, st);
     d = std::exp(-g * z) * dN + NL * std::exp(-as * z) * std::expm1(delta * z);
-  } else {
-    d = std::exp(-G * z) * mode_factor(sigma, G, c, n, st);
-    if (as > 0.0) d -= std::exp(-as * z) * mode_factor(sigma, cdouble(as, 0.0), c, n, st);
+    return std::exp(cdouble(0.0, sigma * t * n)) * d;
   }
-  return std::exp(cdouble(0.0, sigma * t * n)) * d;
+  // |sigma| <= 2 kappa: the phase e^{i sigma t n''} inside each exponential (two, not three).
+  const cdouble ph(0.0, sigma * t * n);
+  d = std::exp(ph - G * z) * mode_factor(sigma, G, c, n, st);
+  if (as > 0.0) d -= std::exp(ph - as * z) * mode_factor(sigma, cdouble(as, 0.0), c, n, st);
+  return d;
 }
 
 // int_{-inf}^{-2} e^{i khat t} (mode, t < 0) dt for one mode (without -1/(2 s'')).
