@@ -209,8 +209,11 @@ cdouble RowDifference::operator()(double t) const {
   }
   // Side 0: m = max(lo, m_up) .. hi; side 1: m = min(hi, m_dn) down to lo.
   const long up0 = std::max(lo, m_up), dn0 = std::min(hi, m_dn);
-  if (hi >= up0) sum += far_modes(0, up0 - m_up, hi - up0 + 1, t);
-  if (dn0 >= lo) sum += far_modes(1, m_dn - dn0, dn0 - lo + 1, t);
+  // The step e^{i ds t n'' - ds z} of side 0; side 1's is its conjugate (ds = 2 pi / s'').
+  const double ds = kTwoPi / f_.s2;
+  const cdouble r = std::exp(cdouble(-ds * std::abs(t) * c, ds * t * n));
+  if (hi >= up0) sum += far_modes(0, up0 - m_up, hi - up0 + 1, t, r);
+  if (dn0 >= lo) sum += far_modes(1, m_dn - dn0, dn0 - lo + 1, t, std::conj(r));
   return -f_.B / (2.0 * f_.s2) * sum;
 }
 
@@ -287,10 +290,10 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
 // + g), g = Gamma: the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta
 // (c^2 |sigma|/g + n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the
 // constant omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
-// recurrence in m. |sigma|, delta and dN do not depend on t (extend_far keeps them per phase);
-// delta falls with |sigma|, so the modes with delta z >= 0.03 (std::expm1) come first and the
-// rest go to far_sum.
-cdouble RowDifference::far_modes(int side, long first, long count, double t) const {
+// recurrence in m (r the step of this side). |sigma|, delta and dN do not depend on t (extend_far
+// keeps them per phase); delta falls with |sigma|, so the modes with delta z >= 0.03 (std::expm1)
+// come first and the rest go to far_sum.
+cdouble RowDifference::far_modes(int side, long first, long count, double t, cdouble r) const {
   const long step = side == 0 ? 1 : -1, m0 = m_far_[side] + first * step;
   extend_far(side, first + count);
   const double* as = far_[side].as.data() + first;
@@ -299,9 +302,8 @@ cdouble RowDifference::far_modes(int side, long first, long count, double t) con
   const double c = c_, n = n_, z = std::abs(t) * c;
   const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0;
   const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c;
-  const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2, ds = kTwoPi / f_.s2;
+  const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2;
   cdouble E = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
-  const cdouble r = std::exp(cdouble(-ds * z, sg * ds * t * n));
   double sr = 0.0, si = 0.0;
   long i = 0;
   for (; i < count && delta[i] * z >= 0.03; ++i) {

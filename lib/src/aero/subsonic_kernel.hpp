@@ -73,7 +73,9 @@ class RowDifference {
 
  private:
   // count far modes m_far_[side] + (first + i) step, step = +1 (side 0) or -1 (side 1).
-  std::complex<double> far_modes(int side, long first, long count, double t) const;
+  // r = e^{i sigma-step t n'' - |sigma-step| z}, the ratio of consecutive modes on that side.
+  std::complex<double> far_modes(int side, long first, long count, double t,
+                                 std::complex<double> r) const;
   // The t-independent part of the far modes (|sigma| > 2 kappa): |sigma|, delta = kappa^2 /
   // (|sigma| + Gamma) and dN (far_modes), by side and |m - m_far_[side]|, in separate arrays;
   // extended on demand (every chord point of one phase reuses them: the square root and the

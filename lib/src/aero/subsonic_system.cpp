@@ -13,6 +13,7 @@
 #include "aero/gauss_legendre.hpp"
 #include "aero/isolated_upstream.hpp"
 #include "aero/row_kernel.hpp"
+#include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
 
@@ -172,6 +173,22 @@ void build_basis(const PanelSeries& rho, const PanelLayout& layout, const std::v
   }
 }
 
+// v = T c for a real column-major T (rows x n) and complex c (re, im apart), one pass over T
+// for both parts (T is the larger operand: a row's pair bases are ~0.5 MB).
+BLADEROW_SIMD_CLONES
+void panel_values(const double* T, int rows, int n, const double* cr, const double* ci,
+                  double* __restrict vr, double* __restrict vi) {
+  for (int q = 0; q < rows; ++q) vr[q] = 0.0, vi[q] = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double* col = T + static_cast<std::size_t>(k) * rows;
+    const double a = cr[k], b = ci[k];
+    for (int q = 0; q < rows; ++q) {
+      vr[q] += col[q] * a;
+      vi[q] += col[q] * b;
+    }
+  }
+}
+
 // rho at the basis' points, in the order of its list.
 void basis_values(const PanelSeries& rho, const SeriesBasis& b, std::vector<cdouble>& out) {
   std::size_t total = 0;
@@ -181,13 +198,14 @@ void basis_values(const PanelSeries& rho, const SeriesBasis& b, std::vector<cdou
     const std::vector<cdouble>& c = rho.series(p).coefficients();
     const int n = static_cast<int>(b.T[p].cols());
     if (static_cast<int>(c.size()) != n) throw std::logic_error("SeriesBasis: series length");
-    Eigen::VectorXd cr(n), ci(n);
-    for (int k = 0; k < n; ++k) cr(k) = c[k].real(), ci(k) = c[k].imag();
-    // Two matrix-vector products (a 2-column product would pack T each time).
-    const Eigen::VectorXd vr = b.T[p] * cr, vi = b.T[p] * ci;
+    std::vector<double> cr(n), ci(n);
+    for (int k = 0; k < n; ++k) cr[k] = c[k].real(), ci[k] = c[k].imag();
+    const int rows = static_cast<int>(b.T[p].rows());
+    std::vector<double> vr(rows), vi(rows);
+    panel_values(b.T[p].data(), rows, n, cr.data(), ci.data(), vr.data(), vi.data());
     const cdouble off = rho.offset(p);
     const std::vector<int>& idx = b.index[p];
-    for (std::size_t q = 0; q < idx.size(); ++q) out[idx[q]] = cdouble(vr(q), vi(q)) + off;
+    for (std::size_t q = 0; q < idx.size(); ++q) out[idx[q]] = cdouble(vr[q], vi[q]) + off;
   }
 }
 
