@@ -4,12 +4,15 @@
 // omega_h/omega0 0.357, s/c 0.534, stagger 55.6 deg), every blade "measured" (sigma = 1 % on
 // omega_alpha, normal, relative, counter-based draws), Whitehead's aerodynamics at k = 0.642.
 //  BM_EigenSwap/<N>/<mode>/<m>/<mass>/<tol>  one swap evaluation (mode 0 Candidates with m
-//                            candidates, 1 AllRoots), N d = 2 N (coupled); mass 1: the blades
-//                            also scatter in mu (1 %), so dM != 0 and all 2d = 4 DOFs of the
+//                            candidates, 1 AllRoots as configured by default: its first sweep
+//                            hierarchical from N d = 1024 poles on, 2 AllRoots with every step
+//                            exact, hierarchical_min_size = 0), N d = 2 N (coupled); mass 1: the
+//                            blades also scatter in mu (1 %), so dM != 0 and all 2d = 4 DOFs of the
 //                            two slots are active (mass 0: only omega_alpha differs, 2 active);
 //                            tol > 0: step_tolerance 10^-tol (0: the default); counters per
 //                            evaluation: sweeps (Aberth sweeps), steps (root steps, each one
-//                            evaluation of p'/p), certified (the fraction certified)
+//                            evaluation of p'/p), certified (the fraction certified), tree (roots
+//                            proven by the hierarchical sweep's discs)
 //  BM_DenseResolve/<N>/<mass> the full re-solve it replaces: assemble H of the swapped row and
 //                            every eigenvalue by zgeev (statistics/row_spectrum.hpp)
 //  BM_DenseEigenOnly/<N>     zgeev alone on the swapped rows' H assembled beforehand (the
@@ -107,7 +110,8 @@ void BM_EigenSwap(benchmark::State& st) {
   const Fixture& f = fixture(n, mass);
   const EigenSwapState& s = state(n, mass);
   EigenSwapOptions o;
-  o.all_roots = st.range(1) == 1;
+  o.all_roots = st.range(1) >= 1;
+  if (st.range(1) == 2) o.hierarchical_min_size = 0;
   o.candidates = static_cast<int>(st.range(2));
   if (st.range(4) > 0) o.step_tolerance = std::pow(10.0, -static_cast<double>(st.range(4)));
   std::size_t i = 0;
@@ -115,9 +119,11 @@ void BM_EigenSwap(benchmark::State& st) {
   double sweeps = 0.0;
   double steps = 0.0;
   double certified = 0.0;
+  double tree = 0.0;
   for (auto _ : st) {
     const auto& [a, b] = f.swaps[i++ % f.swaps.size()];
     const EigenSwapResult r = s.evaluate_swap(a, b, o);
+    tree += r.hierarchical_discs;
     sum += r.mu_bar;
     sweeps += r.iterations;
     steps += r.evaluations;
@@ -126,6 +132,7 @@ void BM_EigenSwap(benchmark::State& st) {
   st.counters["sweeps"] = benchmark::Counter(sweeps, benchmark::Counter::kAvgIterations);
   st.counters["steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
   st.counters["certified"] = benchmark::Counter(certified, benchmark::Counter::kAvgIterations);
+  st.counters["tree"] = benchmark::Counter(tree, benchmark::Counter::kAvgIterations);
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_EigenSwap)
@@ -142,6 +149,7 @@ BENCHMARK(BM_EigenSwap)
     ->Args({1024, 0, 4, 0, 0})
     ->Args({1024, 0, 8, 0, 0})
     ->Args({1024, 1, 8, 0, 0})
+    ->Args({1024, 2, 8, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 
@@ -154,6 +162,8 @@ void BM_DenseResolve(benchmark::State& st) {
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_DenseResolve)->Args({56, 0})->Args({56, 1})->Unit(benchmark::kMillisecond);
+// The N = 1024 re-solve (zgeev on 2048 x 2048): two iterations.
+BENCHMARK(BM_DenseResolve)->Args({1024, 0})->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // H = K^{-1}(M + A_phys) of a row (fast/row_impedance.hpp), assembled outside the timing.
 Eigen::MatrixXcd dense_h(const BladeRow& row, const PhysicalAero& aero) {

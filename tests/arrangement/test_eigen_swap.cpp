@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
+#include "arrangement/cluster_expansion.hpp"
+#include "arrangement/hierarchical_sweep.hpp"
 #include "arrangement/root_inclusion.hpp"
 #include "arrangement_rows.hpp"
 #include "bladerow/arrangement/eigen_swap.hpp"
@@ -238,6 +242,175 @@ TEST(EigenSwap, RootInclusionCertifiesOnlyACompleteSetOfDiscs) {
   EXPECT_FALSE(check_at(cut, need).certified);
 }
 
+// The hierarchical sums (cluster_expansion.hpp) against direct O(n^2) sums: sources on two
+// curves (like a row's two branches), targets beside them, a few displaced far off; for every
+// target and charge set, far field (local expansions) + near field (direct) is within the
+// truncation bound (+ the rounding of the direct near sums), and the bound falls with p.
+TEST(EigenSwap, HierarchicalSumsStayWithinTheirTruncationBounds) {
+  using cd = std::complex<double>;
+  const std::size_t n = 600;
+  const std::uint64_t key = sample_seed(41, 0);
+  auto draw = [&](std::size_t j, std::uint64_t c) {
+    return counter_uniform({key, static_cast<std::uint64_t>(j), c, 0});
+  };
+  std::vector<double> xr(n), xi(n), zr(n), zi(n), qr(n), qi(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double s = draw(j, 0);
+    xr[j] = j % 2 ? 0.3 + 0.1 * s : 0.5 + 0.05 * s;
+    xi[j] = j % 2 ? 0.01 * s * s : -0.02 * s;
+    zr[j] = xr[j] + 1e-5 * (draw(j, 1) - 0.5) + (j % 61 == 0 ? 0.03 : 0.0);
+    zi[j] = xi[j] + 1e-5 * (draw(j, 2) - 0.5);
+    qr[j] = draw(j, 3) - 0.5;
+    qi[j] = draw(j, 4) - 0.5;
+  }
+  const detail::ClusterTree tree = detail::build_cluster_tree(zr.data(), zi.data(), n);
+  const std::size_t size = tree.index.size();
+  std::vector<double> tzr(size, detail::kPad), tzi(size, 0.0), txr(size, detail::kPad),
+      txi(size, 0.0), tqr(size, 0.0), tqi(size, 0.0), one(size, 0.0), zero(size, 0.0);
+  for (std::size_t k = 0; k < size; ++k) {
+    const std::size_t j = tree.index[k];
+    if (j == detail::kNoIndex) continue;
+    tzr[k] = zr[j], tzi[k] = zi[j], txr[k] = xr[j], txi[k] = xi[j];
+    tqr[k] = qr[j], tqi[k] = qi[j], one[k] = 1.0;
+  }
+  const detail::NodeGeometry gz = detail::node_geometry(tree, tzr.data(), tzi.data());
+  const detail::NodeGeometry gx = detail::node_geometry(tree, txr.data(), txi.data());
+  double previous = std::numeric_limits<double>::infinity();
+  for (int p : {4, 12, 20}) {
+    const detail::Multipoles mp = detail::build_multipoles(
+        tree, gx, txr.data(), txi.data(), {tqr.data(), one.data()}, {tqi.data(), zero.data()}, p);
+    const detail::FarField far = detail::far_field(tree, gx, mp, gz);
+    EXPECT_GT(far.admissible_pairs, 0);
+    double worst_bound = 0.0;
+    for (std::size_t l = 0; l < tree.leaves.size(); ++l) {
+      const std::size_t id = static_cast<std::size_t>(tree.leaves[l]);
+      for (std::size_t k = tree.nodes[id].begin; k < tree.nodes[id].end; ++k) {
+        if (tree.index[k] == detail::kNoIndex) continue;
+        const cd z(tzr[k], tzi[k]);
+        cd value[2], deriv[2];
+        detail::far_sums(far, l, z, gz.center[id], gz.radius[id], value, deriv);
+        double near0 = 0.0, near1 = 0.0;  // sum |terms| of the near sums (their rounding)
+        for (std::size_t q = far.near_begin[l]; q < far.near_begin[l + 1]; ++q) {
+          const detail::ClusterNode& s = tree.nodes[static_cast<std::size_t>(far.near[q])];
+          for (std::size_t j = s.begin; j < s.end; ++j) {
+            if (tree.index[j] == detail::kNoIndex) continue;
+            const cd t = 1.0 / (cd(txr[j], txi[j]) - z);
+            for (int set = 0; set < 2; ++set) {
+              const cd c = set == 0 ? cd(tqr[j], tqi[j]) : cd(1.0);
+              value[set] += c * t;
+              deriv[set] += c * t * t;
+            }
+            near0 += std::abs(t);
+            near1 += std::norm(t);
+          }
+        }
+        for (int set = 0; set < 2; ++set) {
+          cd v = 0.0, d = 0.0;
+          for (std::size_t j = 0; j < n; ++j) {
+            const cd t = 1.0 / (cd(xr[j], xi[j]) - z);
+            const cd c = set == 0 ? cd(qr[j], qi[j]) : cd(1.0);
+            v += c * t;
+            d += c * t * t;
+          }
+          EXPECT_LE(std::abs(value[set] - v), far.bound0[l * 2 + set] + 1e-14 * near0) << p;
+          EXPECT_LE(std::abs(deriv[set] - d), far.bound1[l * 2 + set] + 1e-14 * near1) << p;
+          worst_bound = std::max(worst_bound, far.bound0[l * 2 + set] / std::abs(v));
+        }
+      }
+    }
+    EXPECT_LT(worst_bound, previous) << p;  // the bound is a truncation bound: falls with p
+    previous = worst_bound;
+  }
+  EXPECT_LT(previous, 1e-5);
+}
+
+// bounded_log_derivative (hierarchical_sweep.hpp): perturbing G, G' and the pole sum by errors
+// within the given bounds moves p'/p by no more than the bound it returns; a bound that may
+// make det S vanish is refused (infinite).
+TEST(EigenSwap, BoundedLogDerivativeCoversPerturbedSums) {
+  using cd = std::complex<double>;
+  const std::array<cd, 4> g = {cd(0.3, -0.1), cd(0.02, 0.05), cd(-0.04, 0.01), cd(0.5, 0.2)};
+  const std::array<cd, 4> gp = {cd(1.5, 0.3), cd(-0.2, 0.1), cd(0.1, 0.4), cd(2.0, -1.0)};
+  const std::array<cd, 4> dm = {cd(0.0), cd(0.0), cd(0.0), cd(0.0)};
+  const std::array<cd, 2> dk = {cd(0.8), cd(-0.8)};
+  const cd z(0.45, 0.01);
+  const cd sum(3.0, -1.0);
+  const std::array<double, 4> none = {0.0, 0.0, 0.0, 0.0};
+  const detail::BoundedValue exact =
+      detail::bounded_log_derivative(g, gp, none, none, sum, 0.0, dm, dk, z);
+  EXPECT_EQ(exact.error, 0.0);
+  const std::array<double, 4> eg = {1e-4, 2e-4, 1e-4, 3e-4};
+  const std::array<double, 4> egp = {5e-4, 1e-4, 2e-4, 1e-4};
+  const std::uint64_t key = sample_seed(42, 0);
+  for (std::uint64_t trial = 0; trial < 64; ++trial) {
+    auto phase = [&](std::uint64_t c) {
+      return std::polar(1.0, 6.283185307179586 * counter_uniform({key, trial, c, 0}));
+    };
+    std::array<cd, 4> g2 = g, gp2 = gp;
+    for (std::size_t e = 0; e < 4; ++e) {
+      g2[e] += eg[e] * phase(e);
+      gp2[e] += egp[e] * phase(4 + e);
+    }
+    const cd sum2 = sum + 1e-5 * phase(9);
+    const detail::BoundedValue b =
+        detail::bounded_log_derivative(g2, gp2, eg, egp, sum2, 1e-5, dm, dk, z);
+    ASSERT_TRUE(std::isfinite(b.error));
+    EXPECT_LE(std::abs(b.value - exact.value), b.error * (1.0 + 1e-9)) << trial;
+  }
+  const std::array<double, 4> huge = {10.0, 10.0, 10.0, 10.0};
+  const detail::BoundedValue refused =
+      detail::bounded_log_derivative(g, gp, huge, huge, sum, 0.0, dm, dk, z);
+  EXPECT_TRUE(std::isinf(refused.error));
+}
+
+// AllRoots with the hierarchical first sweep forced at small n (hierarchical_min_size = 1):
+// certified and equal to the dense re-solve to 1e-8 on many swaps (coupled: r = 2 of 4 DOFs;
+// torsion-only, N = 97), many roots proven by the sweep's discs (truncation bound included);
+// with order 1 the bounds are too wide for most discs, those roots fall back to exact steps,
+// and the result is still certified and equal.
+TEST(EigenSwap, HierarchicalSweepEqualsDenseResolve) {
+  struct Case {
+    int n;
+    DofModel dof;
+    std::uint64_t seed;
+  };
+  for (const Case& c : {Case{48, DofModel::Coupled, 51}, Case{97, DofModel::TorsionOnly, 52}}) {
+    const BladeRow row = arrangement_test::measured_row(c.n, c.dof, 0.01, 0.0, c.seed);
+    Problem p(row, AeroSource::whitehead(test::rotor12::geometry()));
+    const AeroTable& table = p.aero.table(c.n, 0.0, kFlutterK);
+    const PhysicalAero aero = physical_aero(row, table, kFlutterK);
+    const EigenSwapState state(row, table, aero);
+    int weakest = 0;
+    for (int s = 1; s < c.n; ++s) {
+      if (row.blades[s].omega_alpha < row.blades[weakest].omega_alpha) weakest = s;
+    }
+    EigenSwapOptions fast;
+    fast.all_roots = true;
+    fast.hierarchical_min_size = 1;
+    EigenSwapOptions coarse = fast;
+    coarse.hierarchical_order = 1;
+    const int roots = c.n * dofs_per_blade(c.dof);
+    int proven = 0;
+    int proven_coarse = 0;
+    for (int i = 0; i < 10; ++i) {
+      const int a = i % 2 == 0 ? weakest : (5 * i) % c.n;
+      int b = (a + 3 + 11 * i) % c.n;
+      if (b == a) b = (a + 1) % c.n;
+      const double reference = dense_max_mu_bar(swapped(row, a, b), table, aero);
+      for (const EigenSwapOptions* o : {&fast, &coarse}) {
+        const EigenSwapResult r = state.evaluate_swap(a, b, *o);
+        ASSERT_TRUE(r.certified) << c.n << ": " << a << " <-> " << b;
+        EXPECT_NEAR(r.mu_bar, reference, 1e-8) << c.n << ": " << a << " <-> " << b;
+        EXPECT_LE(std::abs(r.mu_bar - reference), r.error_bound + 1e-12);
+        EXPECT_LE(r.hierarchical_discs, roots);
+        (o == &fast ? proven : proven_coarse) += r.hierarchical_discs;
+      }
+    }
+    EXPECT_GT(proven, 10 * roots / 4) << c.n;  // the sweep proves many discs ...
+    EXPECT_LT(proven_coarse, proven) << c.n;   // ... fewer when its bounds are wide
+  }
+}
+
 TEST(EigenSwap, RejectsBadSlotsAndMismatchedAero) {
   const BladeRow row = arrangement_test::measured_row(8, DofModel::Coupled, 0.01, 0.0, 15);
   Problem p(row, AeroSource::whitehead(test::rotor12::geometry()));
@@ -245,6 +418,9 @@ TEST(EigenSwap, RejectsBadSlotsAndMismatchedAero) {
   const EigenSwapState state(row, table, physical_aero(row, table, kFlutterK));
   EXPECT_THROW(state.evaluate_swap(0, 8, {}), std::invalid_argument);
   EXPECT_THROW(state.evaluate_swap(3, 3, {}), std::invalid_argument);
+  EigenSwapOptions order;
+  order.hierarchical_order = 41;
+  EXPECT_THROW(state.evaluate_swap(0, 1, order), std::invalid_argument);
   const BladeRow other = arrangement_test::measured_row(8, DofModel::TorsionOnly, 0.01, 0.0, 15);
   EXPECT_THROW(EigenSwapState(other, table, physical_aero(row, table, kFlutterK)),
                std::invalid_argument);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "arrangement/hierarchical_sweep.hpp"
 #include "arrangement/root_inclusion.hpp"
 #include "arrangement/secular_kernels.hpp"
 #include "bladerow/solvers/complex_frequency.hpp"
@@ -200,8 +201,8 @@ cd log_derivative_fixed(const Poles& poles, const std::vector<double>& cr,
     const std::size_t at = static_cast<std::size_t>(k0) * m;
     double a[8];
     double b[8];
-    detail::secular_sums4(poles.re, poles.im, scratch, cr.data() + at, ci.data() + at, m, z.real(),
-                          z.imag(), sum, a, b);
+    detail::secular_sums4(poles.re, poles.im, scratch, cr.data() + at, ci.data() + at, m, m,
+                          z.real(), z.imag(), sum, a, b);
     for (int k = 0; k < 4; ++k) {
       g[k0 + k][0] = a[2 * k];
       g[k0 + k][1] = a[2 * k + 1];
@@ -269,12 +270,7 @@ cd aberth_step(cd newton, std::vector<double>& zr, std::vector<double>& zi, std:
   double rep[2];
   detail::repulsion_sum(zr.data(), zi.data(), zr.size(), xr, xi, rep);
   zr[i] = xr;
-  const double scale = std::max(1.0, magnitude(cd(xr, xi)));
-  cd step = newton * reciprocal(1.0 - newton * cd(rep[0], rep[1]));
-  if (!std::isfinite(magnitude(step)) || magnitude(step) > 0.25 * scale) step = newton;
-  if (!std::isfinite(magnitude(step))) step = 1e-8 * scale;
-  if (magnitude(step) > 0.25 * scale) step *= 0.25 * scale / magnitude(step);
-  return step;
+  return detail::aberth_correction(newton, cd(rep[0], rep[1]), cd(xr, xi));
 }
 
 // First-order starts z_j = lambda_j + w_j^T dZ(lambda_j) u_j = lambda_j + sum_pq dZ_pq C_j(q, p)
@@ -368,6 +364,24 @@ EigenSwapResult iterate_candidates(const Secular& f, const Eigen::VectorXcd& lam
   return result;
 }
 
+// The r = 2 swap as hierarchical_sweep.hpp reads it.
+detail::HierarchicalInput hierarchical_input(const Secular& f, std::size_t n,
+                                             const EigenSwapOptions& options) {
+  detail::HierarchicalInput in;
+  in.n = n;
+  in.lr = f.poles.re;
+  in.li = f.poles.im;
+  in.cr = f.cr.data();
+  in.ci = f.ci.data();
+  in.m = f.poles.m;
+  for (int p = 0; p < 2; ++p) {
+    in.dk[static_cast<std::size_t>(p)] = f.dk(p);
+    for (int q = 0; q < 2; ++q) in.dm[static_cast<std::size_t>(2 * p + q)] = f.dm(p, q);
+  }
+  in.order = options.hierarchical_order;
+  return in;
+}
+
 // AllRoots: Gauss-Seidel Aberth sweeps over the roots whose last Newton disc must still shrink
 // (root_inclusion.hpp); after each sweep the discs of every root's last evaluation are checked.
 EigenSwapResult iterate_all_roots(const Secular& f, const Eigen::VectorXcd& lambda,
@@ -381,11 +395,29 @@ EigenSwapResult iterate_all_roots(const Secular& f, const Eigen::VectorXcd& lamb
   EigenSwapResult result;
   detail::InclusionCheck check;
   detail::InclusionWork work;
-  for (int sweep = 0; sweep < options.max_iterations; ++sweep) {
+  int first = 0;
+  std::vector<char> from_tree;
+  if (f.r == 2 && options.hierarchical_min_size > 0 &&
+      n >= static_cast<std::size_t>(options.hierarchical_min_size)) {
+    detail::HierarchicalSweep h =
+        detail::hierarchical_sweep(hierarchical_input(f, n, options), zr, zi);
+    discs = std::move(h.discs);
+    lpp = std::move(h.lpp);
+    work.lpp_error = std::move(h.lpp_error);
+    from_tree.assign(n, 1);
+    result.evaluations += degree;
+    result.iterations = first = 1;
+    check = detail::check_inclusion(discs, lpp, options.mu_tolerance, need, work);
+  }
+  for (int sweep = first; sweep < options.max_iterations && !check.certified; ++sweep) {
     result.iterations = sweep + 1;
     for (std::size_t i = 0; i < n; ++i) {
       if (!need[i]) continue;
       const cd x(zr[i], zi[i]);
+      if (!from_tree.empty()) {
+        from_tree[i] = 0;
+        work.lpp_error[i] = 0.0;
+      }
       lpp[i] = f.log_derivative(x);
       discs[i] = {x, detail::newton_radius(degree, lpp[i], x)};
       const cd step = aberth_step(reciprocal(lpp[i]), zr, zi, i);
@@ -410,6 +442,7 @@ EigenSwapResult iterate_all_roots(const Secular& f, const Eigen::VectorXcd& lamb
   result.trace_error = gap / std::max(norm, 1e-300);
   const bool trace_ok = gap <= sum_radii + options.trace_tolerance * norm;
   result.certified = check.certified && trace_ok;
+  result.hierarchical_discs = static_cast<int>(std::count(from_tree.begin(), from_tree.end(), 1));
   result.converged = result.certified;
   result.error_bound = check.error_bound;
   result.gamma = check.gamma;
@@ -422,9 +455,12 @@ EigenSwapResult iterate_all_roots(const Secular& f, const Eigen::VectorXcd& lamb
 EigenSwapResult EigenSwapState::evaluate_swap(int slot_a, int slot_b,
                                               const EigenSwapOptions& options) const {
   if (options.candidates < 1 || options.max_iterations < 1 || !(options.step_tolerance > 0.0) ||
-      !(options.trace_tolerance > 0.0) || !(options.mu_tolerance > 0.0)) {
+      !(options.trace_tolerance > 0.0) || !(options.mu_tolerance > 0.0) ||
+      options.hierarchical_min_size < 0 || options.hierarchical_order < 1 ||
+      options.hierarchical_order > detail::kMaxOrder) {
     throw std::invalid_argument(
-        "evaluate_swap: candidates and max_iterations must be >= 1, the tolerances > 0");
+        "evaluate_swap: candidates, max_iterations and hierarchical_order must be >= 1 "
+        "(hierarchical_order <= 40), hierarchical_min_size >= 0, the tolerances > 0");
   }
   const Swap swap = prepare(slot_a, slot_b);
   const Eigen::Index n = lambda_.size();

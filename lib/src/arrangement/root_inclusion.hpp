@@ -69,13 +69,14 @@ struct InclusionDisc {
   double radius = 0.0;
 };
 
-/// Theorem 2 for disc i of an enclosing family; the crude disc itself when the refined one is
-/// not smaller or crosses the cut.
+/// Theorem 2 for disc i of an enclosing family (lpp[i] known to within lpp_error, which widens
+/// eps by as much); the crude disc itself when the refined one is not smaller or crosses the cut.
 inline InclusionDisc refined_disc(const std::vector<InclusionDisc>& discs,
-                                  const std::vector<std::complex<double>>& lpp, std::size_t i) {
+                                  const std::vector<std::complex<double>>& lpp, std::size_t i,
+                                  double lpp_error) {
   const std::complex<double> c = discs[i].center;
   std::complex<double> w = lpp[i];
-  double eps = 0.0;
+  double eps = lpp_error;
   for (std::size_t k = 0; k < discs.size(); ++k) {
     if (k == i) continue;
     const std::complex<double> diff = c - discs[k].center;
@@ -113,6 +114,8 @@ struct InclusionWork {
   std::vector<double> mu_best;     // the same after theorem 2 where applied
   std::vector<double> slope_best;
   std::vector<std::complex<double>> center_best;
+  /// A bound on |p'/p - lpp[i]| (hierarchical_sweep.hpp); empty: lpp exact.
+  std::vector<double> lpp_error;
 };
 
 /// Disjointness by a sufficient test: every disc's radius below half the distance from its
@@ -201,7 +204,8 @@ inline InclusionCheck check_inclusion(const std::vector<InclusionDisc>& discs,
   // Theorem 2 for the discs that could hold the largest mu_bar (enclosed families only).
   for (std::size_t i = 0; ok && i < n; ++i) {
     if (mu[i] + slope_r[i] <= max_lo + tolerance || slope_r[i] > kRefineBelow) continue;
-    const InclusionDisc r = refined_disc(discs, lpp, i);
+    const InclusionDisc r =
+        refined_disc(discs, lpp, i, work.lpp_error.empty() ? 0.0 : work.lpp_error[i]);
     mu[i] = inclusion_mu(r.center);
     const double a = modulus(r.center) - r.radius;
     slope_r[i] = 0.5 * r.radius / (a * std::sqrt(a));

@@ -59,12 +59,12 @@ inline double sum4(const V4& v) {
 }
 
 // Four consecutive entries of G = sum_j t_j C_j and G' = sum_j t_j^2 C_j, t_j = 1/(lambda_j - z)
-// = conj(lambda_j - z) inv_j: entry k of C_j at cr[k m + j], ci[k m + j] (k = 0 .. 3 from the
-// given pointers); g[0..7], gp[0..7] (re, im) and sum_j t_j into sum[0..1].
+// = conj(lambda_j - z) inv_j, over j < m: entry k of C_j at cr[k stride + j], ci[k stride + j]
+// (k = 0 .. 3 from the given pointers); g[0..7], gp[0..7] (re, im) and sum_j t_j into sum[0..1].
 [[maybe_unused]] BLADEROW_SIMD_CLONES static void secular_sums4(
     const double* __restrict lr, const double* __restrict li, const double* __restrict inv,
-    const double* __restrict cr, const double* __restrict ci, std::size_t m, double zr, double zi,
-    double* sum, double* g, double* gp) {
+    const double* __restrict cr, const double* __restrict ci, std::size_t m, std::size_t stride,
+    double zr, double zi, double* sum, double* g, double* gp) {
   V4 sr = {}, si = {};
   V4 a[8] = {};
   V4 b[8] = {};
@@ -77,8 +77,8 @@ inline double sum4(const V4& v) {
     sr += tr;
     si += ti;
     for (std::size_t k = 0; k < 4; ++k) {
-      const V4 xr = load4(cr + k * m + j);
-      const V4 xi = load4(ci + k * m + j);
+      const V4 xr = load4(cr + k * stride + j);
+      const V4 xi = load4(ci + k * stride + j);
       a[2 * k] += tr * xr - ti * xi;
       a[2 * k + 1] += tr * xi + ti * xr;
       b[2 * k] += ur * xr - ui * xi;

@@ -70,6 +70,11 @@ struct EigenSwapOptions {
   double step_tolerance = 1e-14;   ///< converged: |step| <= tol * max(1, |gamma|)
   double trace_tolerance = 1e-10;  ///< AllRoots: |sum - trace| <= sum rho + tol * sum |gamma|
   double mu_tolerance = 1e-10;     ///< AllRoots: certified when error_bound <= this
+  /// AllRoots, r = 2: from this many poles (n = N d) on, the first sweep evaluates p'/p at all
+  /// n starts at once by the hierarchical (multipole) sums with bounded truncation error
+  /// (docs/arrangement.md §2b); the roots its discs do not prove are stepped exactly. 0: never.
+  int hierarchical_min_size = 1024;
+  int hierarchical_order = 20;  ///< the expansions' order p (1 .. 40)
 };
 
 struct EigenSwapResult {
@@ -85,6 +90,8 @@ struct EigenSwapResult {
   /// AllRoots: |mu_bar - the swapped row's largest mu_bar| <= error_bound when every root is
   /// enclosed (inf otherwise).
   double error_bound = std::numeric_limits<double>::infinity();
+  /// AllRoots: roots whose final disc is the hierarchical sweep's (truncation bound included).
+  int hierarchical_discs = 0;
 };
 
 /// The dense largest mu_bar of a row (zgeev, eigenvalues only): the reference and the Dense
