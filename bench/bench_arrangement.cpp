@@ -13,6 +13,7 @@
 //                            evaluation: sweeps (Aberth sweeps), steps (root steps, each one
 //                            evaluation of p'/p), certified (the fraction certified), tree (roots
 //                            proven by the hierarchical sweep's discs)
+//  BM_EigenSwapOrder/<N>/<p> AllRoots with the hierarchical first sweep of order p (at any N)
 //  BM_DenseResolve/<N>/<mass> the full re-solve it replaces: assemble H of the swapped row and
 //                            every eigenvalue by zgeev (statistics/row_spectrum.hpp)
 //  BM_DenseEigenOnly/<N>     zgeev alone on the swapped rows' H assembled beforehand (the
@@ -150,6 +151,37 @@ BENCHMARK(BM_EigenSwap)
     ->Args({1024, 0, 8, 0, 0})
     ->Args({1024, 1, 8, 0, 0})
     ->Args({1024, 2, 8, 0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(50);
+
+// AllRoots with the hierarchical first sweep of order p (EigenSwapOptions::hierarchical_order).
+void BM_EigenSwapOrder(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  const Fixture& f = fixture(n);
+  const EigenSwapState& s = state(n);
+  EigenSwapOptions o;
+  o.all_roots = true;
+  o.hierarchical_min_size = 1;
+  o.hierarchical_order = static_cast<int>(st.range(1));
+  std::size_t i = 0;
+  double sum = 0.0, steps = 0.0, certified = 0.0, tree = 0.0;
+  for (auto _ : st) {
+    const auto& [a, b] = f.swaps[i++ % f.swaps.size()];
+    const EigenSwapResult r = s.evaluate_swap(a, b, o);
+    sum += r.mu_bar;
+    steps += r.evaluations;
+    certified += r.certified ? 1.0 : 0.0;
+    tree += r.hierarchical_discs;
+  }
+  st.counters["steps"] = benchmark::Counter(steps, benchmark::Counter::kAvgIterations);
+  st.counters["certified"] = benchmark::Counter(certified, benchmark::Counter::kAvgIterations);
+  st.counters["tree"] = benchmark::Counter(tree, benchmark::Counter::kAvgIterations);
+  benchmark::DoNotOptimize(sum);
+}
+BENCHMARK(BM_EigenSwapOrder)
+    ->Args({1024, 12})
+    ->Args({1024, 16})
+    ->Args({1024, 24})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 

@@ -165,7 +165,7 @@ inline NodeGeometry node_geometry(const ClusterTree& tree, const double* pr, con
     }
     g.center[id] = c;
     // A radius is any upper bound: a floor keeps the scaled expansions finite.
-    g.radius[id] = std::max(r * (1.0 + 1e-12), 1e-12 * std::max(1.0, std::abs(c)));
+    g.radius[id] = std::max(r * (1.0 + 1e-12), 1e-12 * std::max(1.0, std::sqrt(std::norm(c))));
   }
   return g;
 }
@@ -260,6 +260,9 @@ struct FarField {
   std::vector<double> bound0, bound1;
   std::vector<int> near;
   std::vector<std::size_t> near_begin;
+  /// Per leaf: min over its admissible source nodes of |c - t| - rho_S - rho_T (a lower bound
+  /// of the distance from any of its targets to any far source; inf when none).
+  std::vector<double> gap;
   int admissible_pairs = 0;
 };
 
@@ -374,12 +377,15 @@ inline FarField far_field(const ClusterTree& tree, const NodeGeometry& src, cons
     double* bound0 = &out.bound0[i * sets];
     double* bound1 = &out.bound1[i * sets];
     out.near_begin.push_back(out.near.size());
+    double gap = std::numeric_limits<double>::infinity();
     stack.assign(1, 0);
     while (!stack.empty()) {
       const std::size_t s = static_cast<std::size_t>(stack.back());
       stack.pop_back();
       const ClusterNode& node = tree.nodes[s];
-      if (src.radius[s] + rt <= kAdmissible * std::sqrt(std::norm(src.center[s] - t))) {
+      const double r = std::sqrt(std::norm(src.center[s] - t));
+      if (src.radius[s] + rt <= kAdmissible * r) {
+        gap = std::min(gap, r - src.radius[s] - rt);
         cluster::translate(mp, s, src.center[s], src.radius[s], t, rt, binom, local, bound0,
                            bound1);
         ++out.admissible_pairs;
@@ -390,6 +396,7 @@ inline FarField far_field(const ClusterTree& tree, const NodeGeometry& src, cons
         stack.push_back(node.child[0]);
       }
     }
+    out.gap.push_back(gap);
   }
   out.near_begin.push_back(out.near.size());
   return out;

@@ -404,6 +404,7 @@ EigenSwapResult iterate_all_roots(const Secular& f, const Eigen::VectorXcd& lamb
     discs = std::move(h.discs);
     lpp = std::move(h.lpp);
     work.lpp_error = std::move(h.lpp_error);
+    work.preset_delta2 = std::move(h.delta2);
     from_tree.assign(n, 1);
     result.evaluations += degree;
     result.iterations = first = 1;

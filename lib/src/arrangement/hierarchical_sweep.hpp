@@ -57,13 +57,13 @@ inline BoundedValue bounded_log_derivative(
       const int pq = 2 * p + q;
       s[pq] = (p == q ? 1.0 : 0.0) + dz[2 * p] * g[q] + dz[2 * p + 1] * g[2 + q];
       sp[pq] = -dk[p] * g[pq] + dz[2 * p] * gp[q] + dz[2 * p + 1] * gp[2 + q];
-      es[pq] = std::abs(dz[2 * p]) * eg[q] + std::abs(dz[2 * p + 1]) * eg[2 + q];
-      esp[pq] = std::abs(dk[p]) * eg[pq] + std::abs(dz[2 * p]) * egp[q] +
-                std::abs(dz[2 * p + 1]) * egp[2 + q];
+      es[pq] = modulus(dz[2 * p]) * eg[q] + modulus(dz[2 * p + 1]) * eg[2 + q];
+      esp[pq] = modulus(dk[p]) * eg[pq] + modulus(dz[2 * p]) * egp[q] +
+                modulus(dz[2 * p + 1]) * egp[2 + q];
     }
   }
   const auto prod_err = [](cd x, double sx, cd y, double sy) {
-    return std::abs(x) * sy + sx * std::abs(y) + sx * sy;
+    return modulus(x) * sy + sx * modulus(y) + sx * sy;
   };
   const cd den = s[0] * s[3] - s[1] * s[2];
   const double e_den = prod_err(s[0], es[0], s[3], es[3]) + prod_err(s[1], es[1], s[2], es[2]);
@@ -71,15 +71,15 @@ inline BoundedValue bounded_log_derivative(
   const double e_num = prod_err(s[3], es[3], sp[0], esp[0]) + prod_err(s[1], es[1], sp[2], esp[2]) +
                        prod_err(s[2], es[2], sp[1], esp[1]) + prod_err(s[0], es[0], sp[3], esp[3]);
   BoundedValue out;
-  const double a_den = std::abs(den);
+  const double a_den = modulus(den);
   if (!(a_den > e_den)) {
     out.value = -sum;
     out.error = std::numeric_limits<double>::infinity();
     return out;
   }
-  const cd trace = num / den;
+  const cd trace = num * std::conj(den) / (a_den * a_den);
   out.value = -sum + trace;
-  out.error = esum + (e_num + std::abs(trace) * e_den) / (a_den - e_den);
+  out.error = esum + (e_num + modulus(trace) * e_den) / (a_den - e_den);
   return out;
 }
 
@@ -101,6 +101,9 @@ struct HierarchicalSweep {
   std::vector<InclusionDisc> discs;
   std::vector<std::complex<double>> lpp;
   std::vector<double> lpp_error;
+  /// A lower bound of the squared distance from z_i to the nearest other start (near leaves
+  /// exactly, admissible nodes by their gap): InclusionWork::preset_delta2.
+  std::vector<double> delta2;
   int admissible_pairs = 0;
 };
 
@@ -109,7 +112,9 @@ struct HierarchicalSweep {
 inline std::complex<double> aberth_correction(std::complex<double> newton, std::complex<double> rep,
                                               std::complex<double> x) {
   const double scale = std::max(1.0, modulus(x));
-  std::complex<double> step = newton / (1.0 - newton * rep);
+  const std::complex<double> den = 1.0 - newton * rep;
+  const double den2 = std::norm(den);
+  std::complex<double> step = newton * std::complex<double>(den.real() / den2, -den.imag() / den2);
   if (!std::isfinite(modulus(step)) || modulus(step) > 0.25 * scale) step = newton;
   if (!std::isfinite(modulus(step))) step = 1e-8 * scale;
   if (modulus(step) > 0.25 * scale) step *= 0.25 * scale / modulus(step);
@@ -155,6 +160,60 @@ inline TreeArrays gather(const ClusterTree& tree, const HierarchicalInput& in,
 
 /// The sweep (header): fills the discs at the current zr, zi and moves every z_i by its
 /// Jacobi-order Aberth step.
+namespace hierarchical {
+
+// A target leaf's near leaves concatenated (each slice padded already): positions, and for the
+// pole sums the four C entries at e len + j; `own`: where position k of the tree lands (or
+// kNoIndex).
+struct NearBuffer {
+  std::vector<double> xr, xi, cr, ci;
+  std::size_t len = 0;
+};
+
+inline void gather_near(const ClusterTree& tree, const FarField& far, std::size_t l,
+                        const double* pr, const double* pi, const double* cr, const double* ci,
+                        std::size_t stride, NearBuffer& b) {
+  b.len = 0;
+  for (std::size_t q = far.near_begin[l]; q < far.near_begin[l + 1]; ++q) {
+    const ClusterNode& s = tree.nodes[static_cast<std::size_t>(far.near[q])];
+    b.len += s.end - s.begin;
+  }
+  b.xr.resize(b.len);
+  b.xi.resize(b.len);
+  if (cr != nullptr) {
+    b.cr.resize(4 * b.len);
+    b.ci.resize(4 * b.len);
+  }
+  std::size_t at = 0;
+  for (std::size_t q = far.near_begin[l]; q < far.near_begin[l + 1]; ++q) {
+    const ClusterNode& s = tree.nodes[static_cast<std::size_t>(far.near[q])];
+    for (std::size_t k = s.begin; k < s.end; ++k, ++at) {
+      b.xr[at] = pr[k];
+      b.xi[at] = pi[k];
+      if (cr == nullptr) continue;
+      for (std::size_t e = 0; e < 4; ++e) {
+        b.cr[e * b.len + at] = cr[e * stride + k];
+        b.ci[e * b.len + at] = ci[e * stride + k];
+      }
+    }
+  }
+}
+
+// Where tree position k sits in the repulsion buffer of its own leaf (its own leaf is always
+// near: a node holding a target is never admissible to that target's leaf).
+inline std::size_t own_slot(const ClusterTree& tree, const FarField& far, std::size_t l,
+                            std::size_t k) {
+  std::size_t at = 0;
+  for (std::size_t q = far.near_begin[l]; q < far.near_begin[l + 1]; ++q) {
+    const ClusterNode& s = tree.nodes[static_cast<std::size_t>(far.near[q])];
+    if (k >= s.begin && k < s.end) return at + (k - s.begin);
+    at += s.end - s.begin;
+  }
+  return kNoIndex;
+}
+
+}  // namespace hierarchical
+
 inline HierarchicalSweep hierarchical_sweep(const HierarchicalInput& in, std::vector<double>& zr,
                                             std::vector<double>& zi) {
   using cd = std::complex<double>;
@@ -184,8 +243,10 @@ inline HierarchicalSweep hierarchical_sweep(const HierarchicalInput& in, std::ve
   out.discs.resize(n);
   out.lpp.resize(n);
   out.lpp_error.resize(n);
+  out.delta2.resize(n);
   out.admissible_pairs = far.admissible_pairs;
-  std::vector<double> scratch(kLeafSize + kLanes);
+  hierarchical::NearBuffer poles, roots;
+  std::vector<double> scratch;
   const int degree = static_cast<int>(n);
   for (std::size_t l = 0; l < tree.leaves.size(); ++l) {
     const std::size_t id = static_cast<std::size_t>(tree.leaves[l]);
@@ -195,6 +256,11 @@ inline HierarchicalSweep hierarchical_sweep(const HierarchicalInput& in, std::ve
       eg[e] = far.bound0[l * 5 + e];
       egp[e] = far.bound1[l * 5 + e];
     }
+    hierarchical::gather_near(tree, far, l, a.lr.data(), a.li.data(), a.cr.data(), a.ci.data(),
+                              size, poles);
+    hierarchical::gather_near(tree, rep, l, a.zr.data(), a.zi.data(), nullptr, nullptr, size,
+                              roots);
+    scratch.resize(poles.len);
     for (std::size_t k = leaf.begin; k < leaf.end; ++k) {
       const std::size_t i = tree.index[k];
       if (i == kNoIndex) continue;
@@ -203,25 +269,16 @@ inline HierarchicalSweep hierarchical_sweep(const HierarchicalInput& in, std::ve
       const cd x(xr, xi);
       cd value[5], deriv[5];
       far_sums(far, l, x, gz.center[id], gz.radius[id], value, deriv);
+      double ps[2], pg[8], pgp[8];
+      pole_inverses(poles.xr.data(), poles.xi.data(), poles.len, xr, xi, scratch.data());
+      secular_sums4(poles.xr.data(), poles.xi.data(), scratch.data(), poles.cr.data(),
+                    poles.ci.data(), poles.len, poles.len, xr, xi, ps, pg, pgp);
       std::array<cd, 4> g{}, gp{};
       for (std::size_t e = 0; e < 4; ++e) {
-        g[e] = value[e];
-        gp[e] = deriv[e];
+        g[e] = value[e] + cd(pg[2 * e], pg[2 * e + 1]);
+        gp[e] = deriv[e] + cd(pgp[2 * e], pgp[2 * e + 1]);
       }
-      cd sum = value[4];
-      for (std::size_t q = far.near_begin[l]; q < far.near_begin[l + 1]; ++q) {
-        const ClusterNode& s = tree.nodes[static_cast<std::size_t>(far.near[q])];
-        const std::size_t len = s.end - s.begin;
-        double ps[2], pg[8], pgp[8];
-        pole_inverses(a.lr.data() + s.begin, a.li.data() + s.begin, len, xr, xi, scratch.data());
-        secular_sums4(a.lr.data() + s.begin, a.li.data() + s.begin, scratch.data(),
-                      a.cr.data() + s.begin, a.ci.data() + s.begin, len, size, xr, xi, ps, pg, pgp);
-        sum += cd(ps[0], ps[1]);
-        for (std::size_t e = 0; e < 4; ++e) {
-          g[e] += cd(pg[2 * e], pg[2 * e + 1]);
-          gp[e] += cd(pgp[2 * e], pgp[2 * e + 1]);
-        }
-      }
+      const cd sum = value[4] + cd(ps[0], ps[1]);
       const BoundedValue f =
           bounded_log_derivative(g, gp, eg, egp, sum, far.bound0[l * 5 + 4], in.dm, in.dk, x);
       out.lpp[i] = f.value;
@@ -231,23 +288,19 @@ inline HierarchicalSweep hierarchical_sweep(const HierarchicalInput& in, std::ve
       out.discs[i].radius = a_f > f.error
                                 ? newton_radius(degree, f.value * ((a_f - f.error) / a_f), x)
                                 : std::numeric_limits<double>::infinity();
-      // The repulsion: -(far field of unit charges at the z_k) + the near leaves directly.
-      cd r;
-      {
-        cd rv[1], rd[1];
-        far_sums(rep, l, x, gz.center[id], gz.radius[id], rv, rd);
-        r = -rv[0];
-      }
-      for (std::size_t q = rep.near_begin[l]; q < rep.near_begin[l + 1]; ++q) {
-        const ClusterNode& s = tree.nodes[static_cast<std::size_t>(rep.near[q])];
-        const bool own = k >= s.begin && k < s.end;
-        if (own) a.zr[k] = kPad;
-        double rs[2];
-        repulsion_sum(a.zr.data() + s.begin, a.zi.data() + s.begin, s.end - s.begin, xr, xi, rs);
-        if (own) a.zr[k] = xr;
-        r += cd(rs[0], rs[1]);
-      }
-      const cd step = aberth_correction(1.0 / f.value, r, x);
+      // The repulsion: -(far field of unit charges at the z_k) + the near leaves directly, and
+      // the nearest other start (near leaves exactly, the far ones by their gap).
+      cd rv[1], rd[1];
+      far_sums(rep, l, x, gz.center[id], gz.radius[id], rv, rd);
+      const std::size_t own = hierarchical::own_slot(tree, rep, l, k);
+      if (own != kNoIndex) roots.xr[own] = kPad;
+      double rs[2];
+      repulsion_sum(roots.xr.data(), roots.xi.data(), roots.len, xr, xi, rs);
+      out.delta2[i] = std::min(rep.gap[l] * rep.gap[l],
+                               nearest2(roots.xr.data(), roots.xi.data(), roots.len, xr, xi));
+      if (own != kNoIndex) roots.xr[own] = xr;
+      const cd step =
+          aberth_correction(std::conj(f.value) / std::norm(f.value), cd(rs[0], rs[1]) - rv[0], x);
       zr[i] = (x - step).real();
       zi[i] = (x - step).imag();
     }

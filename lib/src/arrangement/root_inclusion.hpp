@@ -116,6 +116,9 @@ struct InclusionWork {
   std::vector<std::complex<double>> center_best;
   /// A bound on |p'/p - lpp[i]| (hierarchical_sweep.hpp); empty: lpp exact.
   std::vector<double> lpp_error;
+  /// For the first call: lower bounds of delta_i^2 at the given centres (hierarchical_sweep.hpp),
+  /// used instead of the O(n^2) scan; empty: scanned.
+  std::vector<double> preset_delta2;
 };
 
 /// Disjointness by a sufficient test: every disc's radius below half the distance from its
@@ -141,8 +144,12 @@ inline void mark_crowded(const std::vector<InclusionDisc>& discs, const std::vec
     moved.push_back(i);
   }
   const bool all = 4 * moved.size() > n;  // recompute every distance (4 pairs at a time)
+  const bool preset = fresh && work.preset_delta2.size() == n;  // lower bounds: only mark more
+  if (preset) work.delta2 = work.preset_delta2;
   for (std::size_t i = 0; i < n; ++i) {
-    if (all || changed[i]) {
+    if (preset) {
+      // delta2 as given
+    } else if (all || changed[i]) {
       const double own = work.cr[i];
       work.cr[i] = kPad;
       work.delta2[i] = nearest2(work.cr.data(), work.ci.data(), m, own, work.ci[i]);
