@@ -179,9 +179,8 @@ void BM_EigenSwapOrder(benchmark::State& st) {
   benchmark::DoNotOptimize(sum);
 }
 BENCHMARK(BM_EigenSwapOrder)
-    ->Args({1024, 12})
-    ->Args({1024, 16})
-    ->Args({1024, 24})
+    ->Args({1024, 8})
+    ->Args({1024, 20})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 

@@ -35,7 +35,7 @@
 namespace bladerow::detail {
 
 constexpr std::size_t kLeafSize = 32;
-constexpr double kAdmissible = 0.5;
+constexpr double kAdmissible = 0.75;
 constexpr double kExpansionRounding = 1e-13;
 constexpr int kMaxOrder = 40;  // p <= this (the expansions' scratch)
 constexpr std::size_t kMaxTerms = kMaxOrder + 1;

@@ -33,7 +33,7 @@
 
 namespace bladerow::detail {
 
-constexpr int kRepulsionOrder = 10;
+constexpr int kRepulsionOrder = 8;
 
 /// p'/p at z with its error bound from bounded G, G' and sum (header; r = 2, row-major 2 x 2).
 struct BoundedValue {
@@ -93,7 +93,7 @@ struct HierarchicalInput {
   std::size_t m = 0;
   std::array<std::complex<double>, 4> dm{};
   std::array<std::complex<double>, 2> dk{};
-  int order = 20;  // p of the pole sums' expansions
+  int order = 12;  // p of the pole sums' expansions
 };
 
 /// The sweep's output per root: its disc (at the start z_i), p'/p there and its error bound.

@@ -74,7 +74,7 @@ struct EigenSwapOptions {
   /// n starts at once by the hierarchical (multipole) sums with bounded truncation error
   /// (docs/arrangement.md §2b); the roots its discs do not prove are stepped exactly. 0: never.
   int hierarchical_min_size = 1024;
-  int hierarchical_order = 20;  ///< the expansions' order p (1 .. 40)
+  int hierarchical_order = 12;  ///< the expansions' order p (1 .. 40)
 };
 
 struct EigenSwapResult {
