@@ -39,6 +39,7 @@ EigenResult time_least_stable(benchmark::State& state, const BladeRow& row,
 // 0 Auto, 1 the truncated KLU one forced, 2 the circulant one forced.
 ShiftPreconditioner preconditioner_arg(std::int64_t arg) {
   if (arg == 2) return ShiftPreconditioner::Circulant;
+  if (arg == 3) return ShiftPreconditioner::Reduced;
   return arg == 0 ? ShiftPreconditioner::Auto : ShiftPreconditioner::Truncated;
 }
 
@@ -76,6 +77,39 @@ void BM_LeastStableAxes(benchmark::State& state) {
   options.preconditioner = preconditioner_arg(state.range(1));
   const EigenResult out = time_least_stable(state, apply_mistuning(random_row(n), axis), options);
   state.counters["mu_bar_1"] = out.modes.empty() ? 0.0 : out.modes.front().frequency.mu_bar;
+}
+
+// One subset solve of the flutter search's row (bench_flutter's BM_FlutterSearchLargeRandom:
+// Rotor 12 coupled, zeta = 0, sigma = 0.005 on omega_alpha, seed 7) at one k of the search, a
+// direct Whitehead table: what each of its ~50 least-stable solves costs. Arguments: N, k in
+// thousandths, the preconditioner (as above) and the truncated one's neighbours q (0: default).
+void BM_LeastStableSearchRow(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const double k = static_cast<double>(state.range(1)) / 1000.0;
+  const BladeRow row =
+      apply_deviations(make_tuned_row(n, r12::blade(), DofModel::Coupled), BladeField::OmegaAlpha,
+                       random_normal_deviations(n, 0.005, 7));
+  AeroTable t;
+  t.elastic_axis = 0.0;
+  t.per_r = cascade_coefficients_all(r12::geometry(), k, n, 0.0);
+  LeastStableOptions options;
+  options.preconditioner = preconditioner_arg(state.range(2));
+  if (state.range(3) > 0) options.krylov.neighbours = static_cast<int>(state.range(3));
+  LeastStableSummary s;
+  EigenResult out;
+  for (auto _ : state) {
+    out = least_stable_eigen(row, t, options, &s);
+    benchmark::DoNotOptimize(out.modes.data());
+  }
+  state.counters["shifts"] = s.shifts;
+  state.counters["circulant_shifts"] = s.circulant_shifts;
+  state.counters["reduced_shifts"] = s.reduced_shifts;
+  state.counters["solves"] = s.operator_solves;
+  state.counters["gmres_iterations"] = s.gmres_iterations;
+  state.counters["restarts"] = s.arnoldi_restarts;
+  state.counters["found"] = s.found;
+  state.counters["mu_bar_1"] = out.modes.empty() ? 0.0 : out.modes.front().frequency.mu_bar;
+  state.counters["mu_bar_10"] = out.modes.empty() ? 0.0 : out.modes.back().frequency.mu_bar;
 }
 
 void BM_DenseEigen(benchmark::State& state) {
@@ -166,6 +200,15 @@ BENCHMARK(BM_LeastStableAxes)
     ->Args({4096, 0})
     ->Args({4096, 1})
     ->Args({16384, 0})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LeastStableSearchRow)
+    ->ArgNames({"N", "k_milli", "precond", "q"})
+    ->Args({1024, 1000, 0, 0})
+    ->Args({1024, 1000, 1, 0})
+    ->Args({1024, 400, 0, 0})
+    ->Args({1024, 400, 1, 0})
+    ->Args({4096, 400, 0, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);

@@ -17,6 +17,7 @@
 #include "bladerow/solvers/eigen_solve.hpp"
 #include "bladerow/solvers/physical_system.hpp"
 #include "bladerow/structure/mistuning.hpp"
+#include "fast/reduced_preconditioner.hpp"
 #include "fast_cases.hpp"
 #include "support/rotor12.hpp"
 
@@ -290,6 +291,102 @@ TEST(CirculantPreconditioner, SingularAtAnUndampedTunedEigenvalue) {
   EXPECT_THROW(CirculantPreconditioner(model, gamma, 0), SingularSystemError);
   EXPECT_THROW(CirculantPreconditioner(model, gamma, 2), SingularSystemError);
   EXPECT_NO_THROW(CirculantPreconditioner(model, gamma + cd(0.0, 1e-3 * std::abs(gamma)), 2));
+}
+
+// ---- The reduced preconditioner (fast/reduced_preconditioner.hpp) ---------------------------
+
+// Coupled rows mistuned in one frequency only: omega_alpha (the tuned DOF is h) or omega_h.
+BladeRow one_dof_mistuned_row(int n, Kind kind, bool damped, BladeField field) {
+  if (field == BladeField::OmegaAlpha)
+    return fasttest::make_row(n, DofModel::Coupled, kind, damped);
+  MistuningSpec spec;
+  spec.kind = kind == Kind::Random ? MistuningKind::RandomNormal : MistuningKind::Alternating;
+  spec.field = field;
+  spec.level = 0.02;
+  spec.seed = 3;
+  return apply_mistuning(make_tuned_row(n, fasttest::light_blade(damped), DofModel::Coupled), spec);
+}
+
+// With every neighbour kept (2q + 1 >= N) the reduced matrix is the exact Schur complement,
+// so P = Z(sigma)^{-1}: against the dense LU of Z (RowImpedance::to_dense), rows mistuned in
+// omega_alpha (tuned DOF h) and in omega_h (tuned DOF alpha), damped and undamped.
+TEST(ReducedPreconditioner, EveryNeighbourKeptIsTheExactInverse) {
+  for (int n : {2, 3, 5, 8, 16}) {
+    for (const auto& [kind, field] : {std::pair{Kind::Random, BladeField::OmegaAlpha},
+                                      std::pair{Kind::Rogue, BladeField::OmegaAlpha},
+                                      std::pair{Kind::Alternating, BladeField::OmegaH}}) {
+      const BladeRow row = one_dof_mistuned_row(n, kind, n % 2 == 0, field);
+      const AeroTable table = fasttest::decaying_table(n, 600 + n);
+      const RowImpedance model(row, table);
+      ASSERT_TRUE(detail::ReducedPreconditioner::applicable(model)) << n;
+      const cd sigma = inner_shift(model);
+      const detail::ReducedPreconditioner p(model, sigma, n);
+      const int tuned = field == BladeField::OmegaAlpha ? 0 : 1;
+      EXPECT_EQ(p.tuned_dofs(), std::vector<int>{tuned});
+      EXPECT_EQ(p.mistuned_dofs(), std::vector<int>{1 - tuned});
+      const Eigen::VectorXcd b = fasttest::random_vector(model.size(), 17);
+      Eigen::VectorXcd x(model.size());
+      p.apply(b, x);
+      const Eigen::VectorXcd ref = model.to_dense(sigma).fullPivLu().solve(b);
+      EXPECT_LE((x - ref).norm(), 1e-10 * ref.norm()) << "N = " << n;
+    }
+  }
+}
+
+// Where it does not apply: a tuned row, every DOF mistuned, one DOF per blade, mistuned axes.
+TEST(ReducedPreconditioner, AppliesOnlyToOneMistunedDofOfTwo) {
+  const int n = 8;
+  const AeroTable table = fasttest::decaying_table(n, 4);
+  EXPECT_FALSE(detail::ReducedPreconditioner::applicable(
+      RowImpedance(fasttest::make_row(n, DofModel::Coupled, Kind::Tuned, true), table)));
+  EXPECT_FALSE(detail::ReducedPreconditioner::applicable(
+      RowImpedance(fasttest::make_row(n, DofModel::Coupled, Kind::AllFields, true), table)));
+  EXPECT_FALSE(detail::ReducedPreconditioner::applicable(
+      RowImpedance(fasttest::make_row(n, DofModel::TorsionOnly, Kind::Random, true), table)));
+  EXPECT_FALSE(detail::ReducedPreconditioner::applicable(
+      RowImpedance(fasttest::make_row(n, DofModel::Coupled, Kind::Axes, true), table)));
+  const RowImpedance tuned(fasttest::make_row(n, DofModel::Coupled, Kind::Tuned, true), table);
+  EXPECT_THROW(detail::ReducedPreconditioner(tuned, cd(1.0, 0.1), 2), std::invalid_argument);
+}
+
+// The torsion branch of the flutter search's row (Rotor 12 coupled, zeta = 0, sigma = 0.005
+// on omega_alpha, Whitehead at k = 1, N = 64): Auto takes the circulant preconditioner at the
+// bending shift and the reduced one at the torsion shift (where the circulant trial fails),
+// and the 10 least stable eigenvalues (bending here) equal the dense E-matrix solve's; the
+// reduced one forced solves a torsion shift system to the GMRES tolerance against the dense
+// H - sigma I.
+TEST(ReducedPreconditioner, AutoTakesItOnTheTorsionBranchOfTheSearchRow) {
+  const int n = 64;
+  const BladeRow row =
+      apply_deviations(make_tuned_row(n, test::rotor12::blade(), DofModel::Coupled),
+                       BladeField::OmegaAlpha, random_normal_deviations(n, 0.005, 7));
+  AeroTable table;
+  table.elastic_axis = 0.0;
+  table.per_r = cascade_coefficients_all(test::rotor12::geometry(), 1.0, n, 0.0);
+  LeastStableSummary summary;
+  const EigenResult fast = least_stable_eigen(row, table, {}, &summary);
+  EXPECT_EQ(summary.shifts, 2) << summary.BriefReport();
+  EXPECT_EQ(summary.circulant_shifts, 1) << summary.BriefReport();  // the bending one
+  EXPECT_EQ(summary.reduced_shifts, 1) << summary.BriefReport();    // the torsion one
+  const EigenResult dense = eigen_e_matrix(row, table);
+  ASSERT_EQ(fast.modes.size(), 10u) << summary.BriefReport();
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_NEAR(fast.modes[i].frequency.mu_bar, dense.modes[i].frequency.mu_bar, 1e-12) << i;
+    EXPECT_NEAR(fast.modes[i].frequency.nu_bar, dense.modes[i].frequency.nu_bar, 1e-10) << i;
+  }
+
+  const MistunedEigenOperator op(
+      std::make_shared<const KrylovSolver>(row, table, eigen_krylov_defaults()));
+  const cd torsion(1.0, 1e-3);  // near the torsion branch (gamma ~ 1; bending ~ 7.8)
+  const MistunedShiftSolver solver = op.shift_solver(torsion, ShiftPreconditioner::Reduced);
+  EXPECT_EQ(solver.preconditioner(), ShiftPreconditioner::Reduced);
+  const Eigen::VectorXcd b = fasttest::random_vector(op.rows(), 19);
+  const Eigen::VectorXcd z = solver.solve(b);
+  Eigen::MatrixXcd shifted = assemble_physical(row, table).H;
+  shifted.diagonal().array() -= torsion;
+  EXPECT_LE((shifted * z - b).norm(), 1e-11 * b.norm());
+  EXPECT_GT(solver.gmres_iterations(), 1);  // an approximation, not the exact inverse
+  EXPECT_EQ(solver.switches(), 0);
 }
 
 }  // namespace

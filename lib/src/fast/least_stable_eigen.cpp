@@ -71,9 +71,9 @@ std::string LeastStableSummary::BriefReport() const {
   os << ToString(method) << ": " << requested << " least stable of " << found
      << " found near sigma = " << shift << " (radius " << search_radius << "), " << operator_solves
      << " solves, " << gmres_iterations << " GMRES iterations, " << arnoldi_restarts
-     << " restarts, " << shifts << " shifts (" << circulant_shifts
-     << " circulant-preconditioned), max residual " << max_residual << ", Bauer-Fike rho "
-     << inclusion_radius << ", mu_bar bound outside " << mu_bar_bound
+     << " restarts, " << shifts << " shifts (" << circulant_shifts << " circulant-, "
+     << reduced_shifts << " reduced-preconditioned), max residual " << max_residual
+     << ", Bauer-Fike rho " << inclusion_radius << ", mu_bar bound outside " << mu_bar_bound
      << (certified ? " (certified)" : " (not certified)");
   return os.str();
 }
@@ -275,6 +275,7 @@ class ShiftInvertSearch {
     s_.max_inner_residual = std::max(s_.max_inner_residual, shift_solver.worst_residual());
     s_.gmres_iterations += shift_solver.gmres_iterations();
     if (shift_solver.preconditioner() == ShiftPreconditioner::Circulant) ++s_.circulant_shifts;
+    if (shift_solver.preconditioner() == ShiftPreconditioner::Reduced) ++s_.reduced_shifts;
     s_.arnoldi_restarts += res.restarts;
     double radius = 0.0;
     for (Eigen::Index j = 0; j < res.values.size(); ++j) {

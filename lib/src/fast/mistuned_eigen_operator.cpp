@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "bladerow/operators/singular_system_error.hpp"
+#include "fast/reduced_preconditioner.hpp"
 
 namespace bladerow {
 
@@ -15,6 +16,11 @@ constexpr int kCirculantTrialIterations = 50;
 // A solve that stagnates above the GMRES tolerance is accepted down to this relative residual
 // (see solve()).
 constexpr double kAcceptedResidual = 1e-6;
+// The reduced preconditioner keeps this many times the truncated one's neighbours: its matrix
+// has one DOF per blade where Z_q has two, so q = 8 (at the eigen-solves' q = 4) still has
+// fewer non-zeros than Z_q, and needed 25-30 % fewer GMRES iterations than q = 4 on the
+// torsion shifts of the N = 1024 search row (bench_fast_eigen BM_LeastStableSearchRow).
+constexpr int kReducedNeighboursFactor = 2;
 bool acceptable(const GmresSummary& s) {
   return s.converged() || s.relative_residual <= kAcceptedResidual;
 }
@@ -28,6 +34,8 @@ std::string ToString(ShiftPreconditioner p) {
       return "truncated";
     case ShiftPreconditioner::Circulant:
       return "circulant";
+    case ShiftPreconditioner::Reduced:
+      return "reduced";
   }
   return "?";
 }
@@ -47,6 +55,12 @@ MistunedShiftSolver::MistunedShiftSolver(std::shared_ptr<const KrylovSolver> sol
     stats_->chosen = which;
     return;
   }
+  if (which == ShiftPreconditioner::Reduced) {
+    reduced_ =
+        std::make_shared<const detail::ReducedPreconditioner>(model, sigma, reduced_neighbours());
+    stats_->chosen = which;
+    return;  // the truncated one is set up only if a solve needs the fall-back (solve_one)
+  }
   // Auto: whichever can be set up; both singular is an error.
   try {
     circulant_ = std::make_shared<const CirculantPreconditioner>(model, sigma, coarse_waves);
@@ -58,12 +72,29 @@ MistunedShiftSolver::MistunedShiftSolver(std::shared_ptr<const KrylovSolver> sol
   } catch (const SingularSystemError&) {
     if (!circulant_) throw;
   }
-  if (!circulant_) stats_->chosen = ShiftPreconditioner::Truncated;
+  if (detail::ReducedPreconditioner::applicable(model)) {
+    try {
+      reduced_ =
+          std::make_shared<const detail::ReducedPreconditioner>(model, sigma, reduced_neighbours());
+    } catch (const SingularSystemError&) {
+      reduced_.reset();
+    }
+  }
+  if (!circulant_)
+    stats_->chosen = reduced_ ? ShiftPreconditioner::Reduced : ShiftPreconditioner::Truncated;
   if (!truncated_) stats_->chosen = ShiftPreconditioner::Circulant;
+}
+
+int MistunedShiftSolver::reduced_neighbours() const {
+  return kReducedNeighboursFactor * solver_->options().neighbours;
 }
 
 GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
                                              Eigen::VectorXcd& x, int max_iterations) const {
+  GmresOptions o = solver_->options().gmres;
+  o.max_iterations = max_iterations;
+  // The reduced one runs its own GMRES on the reduced system (reduced_preconditioner.hpp).
+  if (which == ShiftPreconditioner::Reduced) return reduced_->solve(kb, x, o);
   const RowImpedance* model = &solver_->model();
   const std::complex<double> sigma = sigma_;
   VectorMap precondition;
@@ -79,8 +110,6 @@ GmresSummary MistunedShiftSolver::solve_with(ShiftPreconditioner which, const Ei
       lu->precondition(out);
     };
   }
-  GmresOptions o = solver_->options().gmres;
-  o.max_iterations = max_iterations;
   x = Eigen::VectorXcd::Zero(kb.size());
   return gmres([model, sigma](const Eigen::Ref<const Eigen::VectorXcd>& in,
                               Eigen::Ref<Eigen::VectorXcd> out) { model->apply(sigma, in, out); },
@@ -93,12 +122,21 @@ GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::V
     const GmresSummary s = solve_with(stats_->chosen, kb, x, limit);
     // A later right-hand side the kept preconditioner cannot solve (not even to the accepted
     // stagnation level): the other one, if there is one, kept from then on if it succeeds.
-    const ShiftPreconditioner other = stats_->chosen == ShiftPreconditioner::Circulant
-                                          ? ShiftPreconditioner::Truncated
-                                          : ShiftPreconditioner::Circulant;
+    // (Reduced falls back to Truncated.)
+    const ShiftPreconditioner other = stats_->chosen == ShiftPreconditioner::Truncated
+                                          ? ShiftPreconditioner::Circulant
+                                          : ShiftPreconditioner::Truncated;
+    if (acceptable(s)) return s;
+    if (other == ShiftPreconditioner::Truncated && !truncated_) {
+      try {
+        truncated_ = std::make_shared<const KrylovFactor>(solver_->factor(sigma_));
+      } catch (const SingularSystemError&) {
+        truncated_.reset();
+      }
+    }
     const bool available =
         other == ShiftPreconditioner::Circulant ? circulant_ != nullptr : truncated_ != nullptr;
-    if (acceptable(s) || !available) return s;
+    if (!available) return s;
     Eigen::VectorXcd y;
     const GmresSummary t = solve_with(other, kb, y, limit);
     if (!acceptable(t)) {
@@ -111,16 +149,28 @@ GmresSummary MistunedShiftSolver::solve_one(const Eigen::VectorXcd& kb, Eigen::V
     x = std::move(y);
     return t;
   }
-  // Auto, first solve: the trial (see the header).
+  // Auto, first solve: the trial (see the header). Where the circulant one fails, the reduced
+  // one where the row allows it (cheaper per iteration than the truncated one), else the
+  // truncated one.
   Eigen::VectorXcd xc;
   const GmresSummary c = solve_with(ShiftPreconditioner::Circulant, kb, xc,
                                     std::min(limit, kCirculantTrialIterations));
   if (!c.converged()) {
     stats_->iterations += c.iterations;
+    if (reduced_) {
+      const GmresSummary r = solve_with(ShiftPreconditioner::Reduced, kb, x, limit);
+      if (acceptable(r) || !truncated_) {
+        stats_->chosen = ShiftPreconditioner::Reduced;
+        return r;
+      }
+      stats_->iterations += r.iterations;
+    }
     stats_->chosen = ShiftPreconditioner::Truncated;
     return solve_with(ShiftPreconditioner::Truncated, kb, x, limit);
   }
-  if (c.iterations > 1) {
+  // The circulant one converged: as before the reduced one existed, only the truncated one
+  // competes (the circulant application is the cheapest of the three).
+  if (c.iterations > 1 && truncated_) {
     Eigen::VectorXcd xt;
     const GmresSummary t = solve_with(ShiftPreconditioner::Truncated, kb, xt, c.iterations - 1);
     if (t.converged()) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bladerow/operators/singular_system_error.hpp"
+#include "fast/klu_lu.hpp"
 
 namespace bladerow {
 
@@ -217,5 +218,66 @@ void TruncatedLU::solve(Eigen::Ref<Eigen::VectorXcd> x) const {
   klu_z_solve(pattern_->symbolic, numeric_->numeric, pattern_->n, 1,
               reinterpret_cast<double*>(x.data()), &numeric_->common);
 }
+
+namespace detail {
+
+struct KluLU::State {
+  std::vector<int> ap, ai;
+  klu_common common;
+  klu_symbolic* symbolic = nullptr;
+  klu_numeric* numeric = nullptr;
+  State() { klu_defaults(&common); }
+  ~State() {
+    if (numeric != nullptr) klu_z_free_numeric(&numeric, &common);
+    if (symbolic != nullptr) klu_free_symbolic(&symbolic, &common);
+  }
+};
+
+KluLU::KluLU(int n, std::vector<int> ap, std::vector<int> ai, const std::vector<cd>& values,
+             const std::string& what)
+    : n_(n), state_(std::make_unique<State>()) {
+  if (n < 1 || ap.size() != static_cast<std::size_t>(n) + 1 ||
+      ai.size() != static_cast<std::size_t>(ap.back()) || values.size() != ai.size()) {
+    throw std::invalid_argument("KluLU (" + what + "): inconsistent CSC arrays");
+  }
+  State& st = *state_;
+  st.ap = std::move(ap);
+  st.ai = std::move(ai);
+  st.common.ordering = 1;  // COLAMD, as the truncated impedance's (above)
+  st.symbolic = klu_analyze(n, st.ap.data(), st.ai.data(), &st.common);
+  if (st.symbolic == nullptr) {
+    throw std::runtime_error("KluLU (" + what + "): KLU symbolic analysis failed (status " +
+                             std::to_string(st.common.status) + ")");
+  }
+  std::vector<cd> v = values;
+  st.numeric = klu_z_factor(st.ap.data(), st.ai.data(), reinterpret_cast<double*>(v.data()),
+                            st.symbolic, &st.common);
+  double ratio = 0.0;
+  bool singular = st.numeric == nullptr || st.common.status == KLU_SINGULAR;
+  if (!singular) {
+    klu_z_rcond(st.symbolic, st.numeric, &st.common);
+    ratio = st.common.rcond;
+    singular = !(ratio > n * std::numeric_limits<double>::epsilon());
+  }
+  if (singular) {
+    std::ostringstream os;
+    os << "singular system: " << what << " is singular to working precision (KLU status "
+       << st.common.status << ", pivot ratio " << ratio << ")";
+    throw SingularSystemError(os.str());
+  }
+}
+
+KluLU::~KluLU() = default;
+
+void KluLU::solve(cd* x) const {
+  klu_z_solve(state_->symbolic, state_->numeric, n_, 1, reinterpret_cast<double*>(x),
+              &state_->common);
+}
+
+long long KluLU::factor_nonzeros() const {
+  return static_cast<long long>(state_->numeric->lnz) + state_->numeric->unz;
+}
+
+}  // namespace detail
 
 }  // namespace bladerow

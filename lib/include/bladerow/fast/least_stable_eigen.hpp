@@ -87,6 +87,7 @@ struct LeastStableSummary {
   int arnoldi_restarts = 0;
   int shifts = 0;                   ///< shift-invert runs
   int circulant_shifts = 0;         ///< of them, run with the circulant preconditioner
+  int reduced_shifts = 0;           ///< of them, run with the reduced one (torsion shifts)
   int sweeps = 0;                   ///< continuation: Rayleigh-Ritz sweeps after the first
   double max_residual = 0.0;        ///< worst ||Z(gamma) x|| / (||Z||_est ||x||) of those returned
   double max_inner_residual = 0.0;  ///< worst relative residual of the shift-invert solves

@@ -28,8 +28,12 @@
 
 namespace bladerow {
 
-enum class ShiftPreconditioner { Auto, Truncated, Circulant };
-/// "auto", "truncated", "circulant".
+namespace detail {
+class ReducedPreconditioner;
+}
+
+enum class ShiftPreconditioner { Auto, Truncated, Circulant, Reduced };
+/// "auto", "truncated", "circulant", "reduced".
 std::string ToString(ShiftPreconditioner p);
 
 class MistunedShiftSolver {
@@ -65,10 +69,13 @@ class MistunedShiftSolver {
   GmresSummary solve_with(ShiftPreconditioner which, const Eigen::VectorXcd& kb,
                           Eigen::VectorXcd& x, int max_iterations) const;
   GmresSummary solve_one(const Eigen::VectorXcd& kb, Eigen::VectorXcd& x) const;
+  int reduced_neighbours() const;
   std::shared_ptr<const KrylovSolver> solver_;
   std::complex<double> sigma_;
-  std::shared_ptr<const KrylovFactor> truncated_;
+  // Set up on demand as the fall-back of a Reduced solver (solve_one), hence mutable.
+  mutable std::shared_ptr<const KrylovFactor> truncated_;
   std::shared_ptr<const CirculantPreconditioner> circulant_;
+  std::shared_ptr<const detail::ReducedPreconditioner> reduced_;
   std::shared_ptr<Stats> stats_;
 };
 
