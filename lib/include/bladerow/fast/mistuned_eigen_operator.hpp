@@ -8,13 +8,20 @@
 //    exact mistuning (krylov_solver.hpp, truncated_impedance.hpp);
 //  * Circulant: the exact aerodynamics with the mean structure, plus the mistuning coupling
 //    among the coarse waves nearest singular (circulant_preconditioner.hpp);
-//  * Auto: on the first solve both are tried, the circulant one first with at most 50
-//    iterations, then the truncated one with at most one iteration fewer than the circulant
-//    one needed; the one that converged in fewer iterations is kept for every later solve
-//    (deterministic; the truncated one if the circulant one is unavailable or did not
-//    converge). A preconditioner whose setup is singular at sigma is skipped. Should a later
-//    solve fail with the kept one (above the accepted stagnation residual, solve() below),
-//    the other one is tried and, if it succeeds, kept from then on (counted in switches()).
+//  * Reduced (rows mistuned in one DOF of two, e.g. omega_alpha of a coupled row, one elastic
+//    axis; fast/reduced_preconditioner.hpp): the tuned DOF eliminated exactly in waves, GMRES
+//    on the N x N Schur complement (circulant part by FFT, the mistuning exact), the KLU
+//    factors of its truncation to 2q neighbours as the preconditioner; the true residual is
+//    checked on Z. Where the mistuning dominates (the torsion shifts of the flutter search's
+//    row) it needs as few iterations as the truncated one at a fraction of the cost.
+//  * Auto: on the first solve the circulant one is tried first with at most 50 iterations;
+//    if it does not converge, the reduced one (where the row allows it, else the truncated
+//    one) is kept; if it does, the truncated one is tried with at most one iteration fewer
+//    than the circulant one needed and the one that converged in fewer iterations is kept for
+//    every later solve (deterministic). A preconditioner whose setup is singular at sigma is
+//    skipped. Should a later solve fail with the kept one (above the accepted stagnation
+//    residual, solve() below), the truncated one (the circulant one if the truncated one
+//    failed) is tried and, if it succeeds, kept from then on (counted in switches()).
 // Each solve reports its GMRES statistics, accumulated in the solver (operator_solves,
 // iterations, worst residual, the preconditioner in use).
 #include <Eigen/Core>
@@ -49,7 +56,8 @@ class MistunedShiftSolver {
   /// Every GMRES iteration, the Auto trial's included.
   int gmres_iterations() const { return stats_->iterations; }
   double worst_residual() const { return stats_->worst_residual; }
-  /// Truncated or Circulant once decided; Auto before the first solve of an Auto solver.
+  /// Truncated, Circulant or Reduced once decided; Auto before the first solve of an Auto
+  /// solver.
   ShiftPreconditioner preconditioner() const { return stats_->chosen; }
   /// Times a failed solve moved an Auto solver to the other preconditioner.
   int switches() const { return stats_->switches; }
@@ -90,7 +98,8 @@ class MistunedEigenOperator {
                   Eigen::Ref<Eigen::VectorXcd> y) const;
   /// Sets up the preconditioner at sigma: the truncated one (the LinearOperator concept's
   /// shift_solver; SingularSystemError if Z_q(sigma) is singular), or the one named (Auto:
-  /// SingularSystemError only when both are singular).
+  /// SingularSystemError only when the circulant and the truncated one are both singular;
+  /// Reduced on a row it does not apply to: std::invalid_argument).
   MistunedShiftSolver shift_solver(std::complex<double> sigma) const;
   MistunedShiftSolver shift_solver(std::complex<double> sigma, ShiftPreconditioner which,
                                    int coarse_waves = kDefaultCoarseWaves) const;
