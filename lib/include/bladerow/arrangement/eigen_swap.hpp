@@ -49,7 +49,11 @@
 //    (a swap permutes the diagonal blocks K_s^{-1}(M_s + A_00) of H, A_00 the diagonal block of
 //    the circulant A_phys) is checked as well, to within the discs' radii. Exact for p'/p
 //    evaluated exactly (its rounding: a floor of 1e-12 max(1, |c|) on every radius, not proven).
-//    O(n r^2) per root step, about n + (a few) steps per swap.
+//    O(n r^2) per root step, about n + (a few) steps per swap. For r = 2 and n >=
+//    hierarchical_min_size (default 1024) the first sweep evaluates p'/p at all n starts at
+//    once by hierarchical (multipole) sums whose truncation error is bounded and carried into
+//    each Newton disc (|gamma - z| <= n / (|f~| - e)); the certificate keeps its meaning
+//    (lib/src/arrangement/hierarchical_sweep.hpp, docs/arrangement.md §2b).
 // mu_bar from gamma by eq. (12), principal root (solvers/complex_frequency.hpp).
 // Requires a common elastic axis (A_phys independent of the blades).
 #include <Eigen/Core>
