@@ -242,8 +242,9 @@ namespace {
 // sum_i E_i X_i over the far modes i = 0 .. count - 1 of one side at one chord point, in real
 // arithmetic: X_i = (1 + em1_i) dN_i + |sigma_i| (wr + i wi) em1_i, em1_i = e^{delta_i z} - 1,
 // E_i = E_0 r^i. Every |delta_i z| < 0.03 (the caller takes the others): em1 by its Taylor
-// polynomial of degree 8 (relative error < 2e-18). Four interleaved chains E_{i+4} = E_i r^4,
-// a branch-free loop the compiler vectorises (the FMA clone: four modes per instruction).
+// polynomial of degree 8 (relative error < 2e-18), or 5 when every delta_i z < 2e-3. Four
+// interleaved chains E_{i+4} = E_i r^4, a branch-free loop the compiler vectorises (the FMA clone:
+// four modes per instruction).
 BLADEROW_SIMD_CLONES
 void far_sum(const double* as, const double* delta, const double* dN, long count, double z,
              double wr, double wi, cdouble E0, cdouble r, double& out_re, double& out_im) {
@@ -255,12 +256,19 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
   double ei[4] = {E0.imag(), E1.imag(), E2.imag(), E3.imag()};
   double sr[4] = {0.0, 0.0, 0.0, 0.0}, si[4] = {0.0, 0.0, 0.0, 0.0};
   const double r4r = r4.real(), r4i = r4.imag();
+  // delta falls along the run, so x = delta z <= delta_0 z: below 2e-3 the degree-5 polynomial
+  // is enough (truncation x^5/6! < 5e-17 relative); the flag is loop-invariant (the compiler
+  // unswitches the loop).
+  const bool short_series = count > 0 && delta[0] * z < 2e-3;
+  auto expm1_series = [&](double x) {
+    if (short_series) return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * c5))));
+    return x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+  };
   long i = 0;
   for (; i + 4 <= count; i += 4) {
     for (int l = 0; l < 4; ++l) {
       const double x = delta[i + l] * z;
-      const double em1 =
-          x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+      const double em1 = expm1_series(x);
       const double a = as[i + l] * em1;
       const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
       sr[l] += er[l] * xr - ei[l] * xi;
@@ -272,8 +280,7 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
   }
   for (int l = 0; i + l < count; ++l) {  // the last count % 4 modes, chain l holds E_{i + l}
     const double x = delta[i + l] * z;
-    const double em1 =
-        x * (1.0 + x * (c2 + x * (c3 + x * (c4 + x * (c5 + x * (c6 + x * (c7 + x * c8)))))));
+    const double em1 = expm1_series(x);
     const double a = as[i + l] * em1;
     const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
     sr[l] += er[l] * xr - ei[l] * xi;
