@@ -87,10 +87,14 @@ const IsolatedMatrices& isolated_matrices(const SubsonicFrame& f, const Isolated
     m.v(j) = w * ph * (iso.Giso(T) - iso.Calli(T)) + W(M, j) * ph * iso.Atil(T);
   }
   m.C.resize(M, M);
+  // Sm and A are odd (integrals from 0 of even functions, interpolated on nodes symmetric about
+  // 0): each pair (i, j), i > j, serves (j, i) with the signs flipped (equal to rounding).
   for (int j = 0; j < M; ++j) {
-    for (int i = 0; i < M; ++i) {
+    for (int i = j; i < M; ++i) {
       const double d = grid.x(i) - grid.x(j);
-      m.C(i, j) = w * B * iso.Sm(d) + B * W(i, j) * iso.A(d) - c0(j);
+      const cdouble sm = iso.Sm(d), a = iso.A(d);
+      m.C(i, j) = w * B * sm + B * W(i, j) * a - c0(j);
+      if (i != j) m.C(j, i) = -w * B * sm - B * W(j, i) * a - c0(i);
     }
   }
   m.k = f.k;
