@@ -36,7 +36,7 @@ EigenResult time_least_stable(benchmark::State& state, const BladeRow& row,
   return out;
 }
 
-// 0 Auto, 1 the truncated KLU one forced, 2 the circulant one forced.
+// 0 Auto, 1 the truncated KLU one forced, 2 the circulant one forced, 3 the reduced one forced.
 ShiftPreconditioner preconditioner_arg(std::int64_t arg) {
   if (arg == 2) return ShiftPreconditioner::Circulant;
   if (arg == 3) return ShiftPreconditioner::Reduced;
@@ -82,7 +82,10 @@ void BM_LeastStableAxes(benchmark::State& state) {
 // One subset solve of the flutter search's row (bench_flutter's BM_FlutterSearchLargeRandom:
 // Rotor 12 coupled, zeta = 0, sigma = 0.005 on omega_alpha, seed 7) at one k of the search, a
 // direct Whitehead table: what each of its ~50 least-stable solves costs. Arguments: N, k in
-// thousandths, the preconditioner (as above) and the truncated one's neighbours q (0: default).
+// thousandths, the preconditioner (as above, 3 = the reduced one forced), the truncated one's
+// neighbours q and the Arnoldi subspace ncv (0: the defaults). At these k both shifts are on
+// the torsion branch, where Auto took the truncated one before session 11 (precond 1 = that
+// code's choice) and takes the reduced one now (reduced_shifts).
 void BM_LeastStableSearchRow(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const double k = static_cast<double>(state.range(1)) / 1000.0;
@@ -95,6 +98,7 @@ void BM_LeastStableSearchRow(benchmark::State& state) {
   LeastStableOptions options;
   options.preconditioner = preconditioner_arg(state.range(2));
   if (state.range(3) > 0) options.krylov.neighbours = static_cast<int>(state.range(3));
+  if (state.range(4) > 0) options.subspace = static_cast<int>(state.range(4));
   LeastStableSummary s;
   EigenResult out;
   for (auto _ : state) {
@@ -203,12 +207,14 @@ BENCHMARK(BM_LeastStableAxes)
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LeastStableSearchRow)
-    ->ArgNames({"N", "k_milli", "precond", "q"})
-    ->Args({1024, 1000, 0, 0})
-    ->Args({1024, 1000, 1, 0})
-    ->Args({1024, 400, 0, 0})
-    ->Args({1024, 400, 1, 0})
-    ->Args({4096, 400, 0, 0})
+    ->ArgNames({"N", "k_milli", "precond", "q", "ncv"})
+    ->Args({1024, 1000, 0, 0, 0})
+    ->Args({1024, 1000, 1, 0, 0})
+    ->Args({1024, 400, 0, 0, 0})
+    ->Args({1024, 400, 1, 0, 0})
+    ->Args({1024, 400, 0, 0, 80})
+    ->Args({4096, 400, 0, 0, 0})
+    ->Args({4096, 400, 1, 0, 0})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DenseEigen)->Arg(56)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
