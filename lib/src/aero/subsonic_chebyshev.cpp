@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "aero/simd_clones.hpp"
+
 namespace bladerow::detail {
 
 using cdouble = std::complex<double>;
@@ -144,6 +146,84 @@ PanelSeries PanelSeries::integral() const {
     carry += out.series_.back()(h_);
   }
   return out;
+}
+
+namespace {
+
+// v = T c for a real column-major T (rows x n) and complex c (re, im apart), one pass over T
+// for both parts (T is the larger operand: a row's pair bases are ~0.5 MB).
+BLADEROW_SIMD_CLONES
+void panel_values(const double* T, int rows, int n, const double* cr, const double* ci,
+                  double* __restrict vr, double* __restrict vi) {
+  for (int q = 0; q < rows; ++q) vr[q] = 0.0, vi[q] = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double* col = T + static_cast<std::size_t>(k) * rows;
+    const double a = cr[k], b = ci[k];
+    for (int q = 0; q < rows; ++q) {
+      vr[q] += col[q] * a;
+      vi[q] += col[q] * b;
+    }
+  }
+}
+
+}  // namespace
+
+PanelBasis::PanelBasis(const std::vector<int>& counts, double L, const std::vector<double>& points)
+    : points_(points.size()) {
+  const int P = static_cast<int>(counts.size());
+  if (P < 1 || P % 2 == 0) throw std::invalid_argument("PanelBasis: odd panels");
+  const double h = L / static_cast<double>(P);  // as PanelSeries
+  index_.assign(P, {});
+  std::vector<std::vector<double>> u(P);
+  for (std::size_t q = 0; q < points.size(); ++q) {
+    const double t = points[q];
+    const int p = std::clamp(static_cast<int>(std::floor((t + L) / (2.0 * h))), 0, P - 1);
+    index_[p].push_back(static_cast<int>(q));
+    u[p].push_back((t + L - h * (2 * p + 1)) / h);
+  }
+  rows_.assign(P, 0);
+  T_.assign(P, {});
+  for (int p = 0; p < P; ++p) {
+    const int n = counts[p] + 1, rows = static_cast<int>(u[p].size());
+    rows_[p] = rows;
+    std::vector<double>& T = T_[p];
+    T.assign(static_cast<std::size_t>(rows) * n, 0.0);
+    for (int q = 0; q < rows; ++q) {
+      double tm = 1.0, tk = u[p][q];
+      T[q] = 1.0;
+      if (n > 1) T[static_cast<std::size_t>(rows) + q] = tk;
+      for (int k = 2; k < n; ++k) {
+        const double tn = 2.0 * u[p][q] * tk - tm;
+        tm = tk;
+        tk = tn;
+        T[static_cast<std::size_t>(k) * rows + q] = tn;
+      }
+    }
+  }
+}
+
+void PanelBasis::values(const PanelSeries& rho, std::vector<cdouble>& out) const {
+  if (rho.panels() != static_cast<int>(T_.size())) {
+    throw std::logic_error("PanelBasis: series of another layout");
+  }
+  out.resize(points_);
+  std::vector<double> cr, ci, vr, vi;
+  for (int p = 0; p < rho.panels(); ++p) {
+    const std::vector<cdouble>& c = rho.series(p).coefficients();
+    const int rows = rows_[p], n = static_cast<int>(c.size());
+    if (static_cast<std::size_t>(rows) * n != T_[p].size()) {
+      throw std::logic_error("PanelBasis: series length");
+    }
+    cr.resize(n);
+    ci.resize(n);
+    for (int k = 0; k < n; ++k) cr[k] = c[k].real(), ci[k] = c[k].imag();
+    vr.resize(rows);
+    vi.resize(rows);
+    panel_values(T_[p].data(), rows, n, cr.data(), ci.data(), vr.data(), vi.data());
+    const cdouble off = rho.offset(p);
+    const std::vector<int>& idx = index_[p];
+    for (int q = 0; q < rows; ++q) out[idx[q]] = cdouble(vr[q], vi[q]) + off;
+  }
 }
 
 }  // namespace bladerow::detail

@@ -69,4 +69,24 @@ class PanelSeries {
   double L_ = 1.0, h_ = 1.0;
 };
 
+/// A PanelSeries' values at a fixed list of points as products with kept Chebyshev values:
+/// rho(t) = sum_k c_pk T_k(u) + offset_p on the panel p of t (PanelSeries::panel_of, u = its
+/// local coordinate over h), so per panel a real matrix (its points x terms) times the series'
+/// coefficients instead of a Clenshaw recurrence per point and series (the same sum to
+/// rounding). For the integrals (PanelSeries::integral) of series on `counts`: counts[p] + 1
+/// terms on panel p.
+class PanelBasis {
+ public:
+  PanelBasis() = default;
+  PanelBasis(const std::vector<int>& counts, double L, const std::vector<double>& points);
+  /// rho at the points, in their order (std::logic_error for a series of another layout).
+  void values(const PanelSeries& rho, std::vector<std::complex<double>>& out) const;
+
+ private:
+  std::vector<int> rows_;                // points per panel
+  std::vector<std::vector<double>> T_;   // panel p: column-major rows_[p] x (counts[p] + 1)
+  std::vector<std::vector<int>> index_;  // panel p: the points' positions in the list
+  std::size_t points_ = 0;
+};
+
 }  // namespace bladerow::detail

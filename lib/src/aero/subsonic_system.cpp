@@ -13,7 +13,6 @@
 #include "aero/gauss_legendre.hpp"
 #include "aero/isolated_upstream.hpp"
 #include "aero/row_kernel.hpp"
-#include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
 
@@ -134,109 +133,39 @@ const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
   return m;
 }
 
-// A PanelSeries on a fixed layout at a fixed set of points as products with beta-independent
-// Chebyshev values: rho(t) = sum_k c_pk T_k(u) + offset_p on the panel p of t
-// (PanelSeries::panel_of, u its local coordinate over h), so per panel a real matrix T_p (its
-// points x terms) times the series' coefficients, instead of a Clenshaw recurrence per point
-// and phase (the same sum to rounding).
-struct SeriesBasis {
-  std::vector<int> counts;              // the layout's nodes per panel
-  int M = 0;                            // the grid the points belong to
-  std::vector<Eigen::MatrixXd> T;       // panel p: (its points) x (counts[p] + 1)
-  std::vector<std::vector<int>> index;  // panel p: the points' positions in the list
+// A kept PanelBasis (subsonic_chebyshev.hpp) of a layout at the points of a grid.
+struct GridBasis {
+  int M = 0;
+  std::vector<int> counts;
+  PanelBasis basis;
 };
-
-void build_basis(const PanelSeries& rho, const PanelLayout& layout, const std::vector<double>& t,
-                 int M, SeriesBasis& b) {
-  const int P = rho.panels();
-  b.counts = layout.nodes;
-  b.M = M;
-  b.index.assign(P, {});
-  std::vector<std::vector<double>> u(P);
-  for (std::size_t q = 0; q < t.size(); ++q) {
-    const int p = rho.panel_of(t[q]);
-    b.index[p].push_back(static_cast<int>(q));
-    u[p].push_back(rho.local(t[q], p) / rho.series(p).half_length());
-  }
-  b.T.assign(P, Eigen::MatrixXd());
-  for (int p = 0; p < P; ++p) {
-    const int n = layout.nodes[p] + 1, rows = static_cast<int>(u[p].size());
-    Eigen::MatrixXd& T = b.T[p];
-    T.resize(rows, n);
-    for (int q = 0; q < rows; ++q) {
-      double tm = 1.0, tk = u[p][q];
-      T(q, 0) = 1.0;
-      if (n > 1) T(q, 1) = tk;
-      for (int k = 2; k < n; ++k) {
-        const double tn = 2.0 * u[p][q] * tk - tm;
-        tm = tk;
-        tk = tn;
-        T(q, k) = tn;
-      }
-    }
-  }
-}
-
-// v = T c for a real column-major T (rows x n) and complex c (re, im apart), one pass over T
-// for both parts (T is the larger operand: a row's pair bases are ~0.5 MB).
-BLADEROW_SIMD_CLONES
-void panel_values(const double* T, int rows, int n, const double* cr, const double* ci,
-                  double* __restrict vr, double* __restrict vi) {
-  for (int q = 0; q < rows; ++q) vr[q] = 0.0, vi[q] = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double* col = T + static_cast<std::size_t>(k) * rows;
-    const double a = cr[k], b = ci[k];
-    for (int q = 0; q < rows; ++q) {
-      vr[q] += col[q] * a;
-      vi[q] += col[q] * b;
-    }
-  }
-}
-
-// rho at the basis' points, in the order of its list.
-void basis_values(const PanelSeries& rho, const SeriesBasis& b, std::vector<cdouble>& out) {
-  std::size_t total = 0;
-  for (const auto& idx : b.index) total += idx.size();
-  out.resize(total);
-  for (int p = 0; p < rho.panels(); ++p) {
-    const std::vector<cdouble>& c = rho.series(p).coefficients();
-    const int n = static_cast<int>(b.T[p].cols());
-    if (static_cast<int>(c.size()) != n) throw std::logic_error("SeriesBasis: series length");
-    std::vector<double> cr(n), ci(n);
-    for (int k = 0; k < n; ++k) cr[k] = c[k].real(), ci[k] = c[k].imag();
-    const int rows = static_cast<int>(b.T[p].rows());
-    std::vector<double> vr(rows), vi(rows);
-    panel_values(b.T[p].data(), rows, n, cr.data(), ci.data(), vr.data(), vi.data());
-    const cdouble off = rho.offset(p);
-    const std::vector<int>& idx = b.index[p];
-    for (std::size_t q = 0; q < idx.size(); ++q) out[idx[q]] = cdouble(vr[q], vi[q]) + off;
-  }
-}
 
 // Per thread, the last (layout, grid): the pairs x_i - x_j (position i + M j) and the points
 // T_j = -1 - x_j (position j) followed by -2 (position M).
-const SeriesBasis& pair_basis(const PanelSeries& rho, const PanelLayout& layout,
-                              const CollocationGrid& grid) {
-  thread_local SeriesBasis b;
-  if (b.M == grid.M && b.counts == layout.nodes) return b;
+const PanelBasis& pair_basis(const PanelLayout& layout, const CollocationGrid& grid) {
+  thread_local GridBasis b;
+  if (b.M == grid.M && b.counts == layout.nodes) return b.basis;
   const int M = grid.M;
   std::vector<double> t(static_cast<std::size_t>(M) * M);
   for (int j = 0; j < M; ++j) {
     for (int i = 0; i < M; ++i) t[i + static_cast<std::size_t>(M) * j] = grid.x(i) - grid.x(j);
   }
-  build_basis(rho, layout, t, M, b);
-  return b;
+  b.basis = PanelBasis(layout.nodes, 2.0, t);
+  b.M = M;
+  b.counts = layout.nodes;
+  return b.basis;
 }
 
-const SeriesBasis& end_basis(const PanelSeries& rho, const PanelLayout& layout,
-                             const CollocationGrid& grid) {
-  thread_local SeriesBasis b;
-  if (b.M == grid.M && b.counts == layout.nodes) return b;
+const PanelBasis& end_basis(const PanelLayout& layout, const CollocationGrid& grid) {
+  thread_local GridBasis b;
+  if (b.M == grid.M && b.counts == layout.nodes) return b.basis;
   std::vector<double> t(grid.M + 1);
   for (int j = 0; j < grid.M; ++j) t[j] = -1.0 - grid.x(j);
   t[grid.M] = -2.0;
-  build_basis(rho, layout, t, grid.M, b);
-  return b;
+  b.basis = PanelBasis(layout.nodes, 2.0, t);
+  b.M = grid.M;
+  b.counts = layout.nodes;
+  return b.basis;
 }
 
 }  // namespace
@@ -245,7 +174,7 @@ const SeriesBasis& end_basis(const PanelSeries& rho, const PanelLayout& layout,
 void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
                      const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C) {
   thread_local std::vector<cdouble> v;
-  basis_values(rho, pair_basis(rho, layout, grid), v);
+  pair_basis(layout, grid).values(rho, v);
   const int M = grid.M;
   for (int j = 0; j < M; ++j) {
     for (int i = 0; i < M; ++i) C(i, j) += w * (v[i + static_cast<std::size_t>(M) * j] - rho0(j));
@@ -254,7 +183,7 @@ void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const Co
 
 void end_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
                 std::vector<std::complex<double>>& out) {
-  basis_values(rho, end_basis(rho, layout, grid), out);
+  end_basis(layout, grid).values(rho, out);
 }
 
 namespace {
