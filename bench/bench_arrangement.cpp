@@ -5,7 +5,7 @@
 // omega_alpha, normal, relative, counter-based draws), Whitehead's aerodynamics at k = 0.642.
 //  BM_EigenSwap/<N>/<mode>/<m>/<mass>/<tol>  one swap evaluation (mode 0 Candidates with m
 //                            candidates, 1 AllRoots as configured by default: its first sweep
-//                            hierarchical from N d = 1024 poles on, 2 AllRoots with every step
+//                            hierarchical from N d = 512 poles on, 2 AllRoots with every step
 //                            exact, hierarchical_min_size = 0), N d = 2 N (coupled); mass 1: the
 //                            blades also scatter in mu (1 %), so dM != 0 and all 2d = 4 DOFs of the
 //                            two slots are active (mass 0: only omega_alpha differs, 2 active);
@@ -151,6 +151,9 @@ BENCHMARK(BM_EigenSwap)
     ->Args({1024, 0, 8, 0, 0})
     ->Args({1024, 1, 8, 0, 0})
     ->Args({1024, 2, 8, 0, 0})
+    ->Args({256, 2, 8, 0, 0})
+    ->Args({512, 1, 8, 0, 0})
+    ->Args({512, 2, 8, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 
@@ -181,6 +184,7 @@ void BM_EigenSwapOrder(benchmark::State& st) {
 BENCHMARK(BM_EigenSwapOrder)
     ->Args({1024, 8})
     ->Args({1024, 20})
+    ->Args({256, 12})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(50);
 

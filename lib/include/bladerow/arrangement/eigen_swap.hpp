@@ -50,7 +50,7 @@
 //    the circulant A_phys) is checked as well, to within the discs' radii. Exact for p'/p
 //    evaluated exactly (its rounding: a floor of 1e-12 max(1, |c|) on every radius, not proven).
 //    O(n r^2) per root step, about n + (a few) steps per swap. For r = 2 and n >=
-//    hierarchical_min_size (default 1024) the first sweep evaluates p'/p at all n starts at
+//    hierarchical_min_size (default 512) the first sweep evaluates p'/p at all n starts at
 //    once by hierarchical (multipole) sums whose truncation error is bounded and carried into
 //    each Newton disc (|gamma - z| <= n / (|f~| - e)); the certificate keeps its meaning
 //    (lib/src/arrangement/hierarchical_sweep.hpp, docs/arrangement.md §2b).
@@ -77,7 +77,7 @@ struct EigenSwapOptions {
   /// AllRoots, r = 2: from this many poles (n = N d) on, the first sweep evaluates p'/p at all
   /// n starts at once by the hierarchical (multipole) sums with bounded truncation error
   /// (docs/arrangement.md §2b); the roots its discs do not prove are stepped exactly. 0: never.
-  int hierarchical_min_size = 1024;
+  int hierarchical_min_size = 512;
   int hierarchical_order = 12;  ///< the expansions' order p (1 .. 40)
 };
 
