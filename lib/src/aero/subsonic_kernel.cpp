@@ -219,35 +219,39 @@ cdouble RowDifference::operator()(double t) const {
 
 void RowDifference::extend_far(int side, long count) const {
   FarModes& v = far_[side];
-  const long have = static_cast<long>(v.as.size());
+  const long have = static_cast<long>(v.delta.size());
   if (have >= count) return;
   const double c2 = c_ * c_, n2 = n_ * n_, kap = f_.kappa, k2 = kap * kap;
   const long step = side == 0 ? 1 : -1, m0 = m_far_[side];
+  const double wr = n2 - c2, wq = 2.0 * (step > 0 ? 1.0 : -1.0) * n_ * c_;
   const std::size_t cap = static_cast<std::size_t>(std::max(count, 2 * have));
-  v.as.reserve(cap);
   v.delta.reserve(cap);
   v.dN.reserve(cap);
+  v.P.reserve(cap);
+  v.Q.reserve(cap);
   for (long i = have; i < count; ++i) {
     const double as = std::abs((beta_ + kTwoPi * (m0 + i * step)) / f_.s2);
     const double g = std::sqrt((as - kap) * (as + kap)), ag = as + g;
     const double inv = 1.0 / (g * ag), delta = k2 * g * inv;
-    v.as.push_back(as);
+    const double dN = -delta * (c2 * as * ag * inv + n2);
     v.delta.push_back(delta);
-    v.dN.push_back(-delta * (c2 * as * ag * inv + n2));
+    v.dN.push_back(dN);
+    v.P.push_back(dN + as * wr);
+    v.Q.push_back(as * wq);
   }
 }
 
 namespace {
 
 // sum_i E_i X_i over the far modes i = 0 .. count - 1 of one side at one chord point, in real
-// arithmetic: X_i = (1 + em1_i) dN_i + |sigma_i| (wr + i wi) em1_i, em1_i = e^{delta_i z} - 1,
+// arithmetic: X_i = dN_i + em1_i (P_i + i st Q_i) (extend_far), em1_i = e^{delta_i z} - 1,
 // E_i = E_0 r^i. Every |delta_i z| < 0.03 (the caller takes the others): em1 by its Taylor
 // polynomial of degree 8 (relative error < 2e-18), or 5 when every delta_i z < 2e-3. Four
 // interleaved chains E_{i+4} = E_i r^4, a branch-free loop the compiler vectorises (the FMA clone:
 // four modes per instruction).
 BLADEROW_SIMD_CLONES
-void far_sum(const double* as, const double* delta, const double* dN, long count, double z,
-             double wr, double wi, cdouble E0, cdouble r, double& out_re, double& out_im) {
+void far_sum(const double* delta, const double* dN, const double* P, const double* Q, long count,
+             double z, double st, cdouble E0, cdouble r, double& out_re, double& out_im) {
   constexpr double c2 = 1.0 / 2, c3 = 1.0 / 6, c4 = 1.0 / 24, c5 = 1.0 / 120, c6 = 1.0 / 720,
                    c7 = 1.0 / 5040, c8 = 1.0 / 40320;
   const cdouble r2 = r * r, r4 = r2 * r2;
@@ -269,8 +273,7 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
     for (int l = 0; l < 4; ++l) {
       const double x = delta[i + l] * z;
       const double em1 = expm1_series(x);
-      const double a = as[i + l] * em1;
-      const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
+      const double xr = dN[i + l] + em1 * P[i + l], xi = st * (em1 * Q[i + l]);
       sr[l] += er[l] * xr - ei[l] * xi;
       si[l] += er[l] * xi + ei[l] * xr;
       const double t0 = er[l] * r4r - ei[l] * r4i;
@@ -281,8 +284,7 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
   for (int l = 0; i + l < count; ++l) {  // the last count % 4 modes, chain l holds E_{i + l}
     const double x = delta[i + l] * z;
     const double em1 = expm1_series(x);
-    const double a = as[i + l] * em1;
-    const double xr = (1.0 + em1) * dN[i + l] + a * wr, xi = a * wi;
+    const double xr = dN[i + l] + em1 * P[i + l], xi = st * (em1 * Q[i + l]);
     sr[l] += er[l] * xr - ei[l] * xi;
     si[l] += er[l] * xi + ei[l] * xr;
   }
@@ -297,31 +299,32 @@ void far_sum(const double* as, const double* delta, const double* dN, long count
 // + g), g = Gamma: the mode is E [(1 + em1) dN + NL em1], em1 = e^{delta z} - 1, dN = -delta
 // (c^2 |sigma|/g + n^2), NL = (i sigma c + |sigma| st n)^2/|sigma| = |sigma| omega with the
 // constant omega = (n^2 - c^2) + 2 i st sgn(sigma) n c, and E = e^{i sigma t n - |sigma| z} by
-// recurrence in m (r the step of this side). |sigma|, delta and dN do not depend on t (extend_far
-// keeps them per phase); delta falls with |sigma|, so the modes with delta z >= 0.03 (std::expm1)
-// come first and the rest go to far_sum.
+// recurrence in m (r the step of this side). delta, dN, P = dN + |sigma| (n^2 - c^2) and Q =
+// 2 |sigma| sgn(sigma) n c do not depend on t (extend_far keeps them per phase), so the mode is
+// E [dN + em1 (P + i st Q)]; delta falls with |sigma|, so the modes with delta z >= 0.03
+// (std::expm1) come first and the rest go to far_sum.
 cdouble RowDifference::far_modes(int side, long first, long count, double t, cdouble r) const {
   const long step = side == 0 ? 1 : -1, m0 = m_far_[side] + first * step;
   extend_far(side, first + count);
-  const double* as = far_[side].as.data() + first;
   const double* delta = far_[side].delta.data() + first;
   const double* dN = far_[side].dN.data() + first;
+  const double* P = far_[side].P.data() + first;
+  const double* Q = far_[side].Q.data() + first;
   const double c = c_, n = n_, z = std::abs(t) * c;
   const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0;
-  const double wr = n * n - c * c, wi = 2.0 * st * sg * n * c;
   const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2;
   cdouble E = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
   double sr = 0.0, si = 0.0;
   long i = 0;
   for (; i < count && delta[i] * z >= 0.03; ++i) {
-    const double em1 = std::expm1(delta[i] * z), a = as[i] * em1;
-    const double xr = (1.0 + em1) * dN[i] + a * wr, xi = a * wi;
+    const double em1 = std::expm1(delta[i] * z);
+    const double xr = dN[i] + em1 * P[i], xi = st * (em1 * Q[i]);
     sr += E.real() * xr - E.imag() * xi;
     si += E.real() * xi + E.imag() * xr;
     E *= r;
   }
   double tr = 0.0, ti = 0.0;
-  if (i < count) far_sum(as + i, delta + i, dN + i, count - i, z, wr, wi, E, r, tr, ti);
+  if (i < count) far_sum(delta + i, dN + i, P + i, Q + i, count - i, z, st, E, r, tr, ti);
   return {sr + tr, si + ti};
 }
 

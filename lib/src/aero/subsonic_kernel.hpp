@@ -76,12 +76,12 @@ class RowDifference {
   // r = e^{i sigma-step t n'' - |sigma-step| z}, the ratio of consecutive modes on that side.
   std::complex<double> far_modes(int side, long first, long count, double t,
                                  std::complex<double> r) const;
-  // The t-independent part of the far modes (|sigma| > 2 kappa): |sigma|, delta = kappa^2 /
-  // (|sigma| + Gamma) and dN (far_modes), by side and |m - m_far_[side]|, in separate arrays;
-  // extended on demand (every chord point of one phase reuses them: the square root and the
-  // division once per mode).
+  // The t-independent part of the far modes (|sigma| > 2 kappa): delta = kappa^2 / (|sigma| +
+  // Gamma), dN, P = dN + |sigma| (n''^2 - c''^2), Q = 2 |sigma| sgn(sigma) n'' c'' (far_modes), by
+  // side and |m - m_far_[side]|, in separate arrays; extended on demand (every chord point of one
+  // phase reuses them: the square root and the division once per mode).
   struct FarModes {
-    std::vector<double> as, delta, dN;
+    std::vector<double> delta, dN, P, Q;
   };
   void extend_far(int side, long count) const;
   SubsonicFrame f_;
