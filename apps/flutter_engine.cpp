@@ -59,7 +59,8 @@ struct FlutterEngine::Impl {
         cache(mach ? AeroCache(subsonic_aero(g, n, a, *mach, subsonic_options(o)))
                    : AeroCache(g, n, a, o)),
         method(m),
-        subsonic(mach.has_value()) {}
+        subsonic(mach.has_value()),
+        mach_number(mach.value_or(0.0)) {}
   static SubsonicOptions subsonic_options(const AeroOptions& o) {
     SubsonicOptions s;
     s.terms = o.terms;
@@ -70,7 +71,8 @@ struct FlutterEngine::Impl {
   double axis;
   AeroOptions aero_options;
   AeroCache cache;  ///< direct tables ([modes], response)
-  /// Per k range of a root locus / flutter search / sweep: tables from a Chebyshev interpolant
+  /// Per k range of a root locus / flutter search / sweep (subsonic: the direct tables of
+  /// `cache` with the range's resonances as breakpoints; Whitehead: a Chebyshev interpolant
   /// in ln k (aero/aero_interpolant.hpp, relative error <= 1e-10), built once per range, as the
   /// façade's user-table source (tables about `axis`; the solvers move them to each blade's).
   std::map<std::pair<double, double>, AeroSource> interpolated;
@@ -79,19 +81,22 @@ struct FlutterEngine::Impl {
   std::shared_ptr<double> interpolated_seconds = std::make_shared<double>(0.0);
   Method method;
   bool subsonic;  ///< the direct subsonic tables of `cache` for every range
-  std::optional<AeroSource> subsonic_source;
+  double mach_number;
 
   AeroSource& range_source(const KRange& range) {
-    if (subsonic) {
-      if (!subsonic_source) {
-        AeroCache* tables = &cache;
-        subsonic_source = AeroSource::tables([tables](double k) { return tables->table(k); },
-                                             "subsonic (direct tables)");
-      }
-      return *subsonic_source;
-    }
     const std::pair<double, double> key{range.k_min, range.k_max};
     auto it = interpolated.find(key);
+    if (subsonic && it == interpolated.end()) {
+      // The direct tables of `cache`, with the range's acoustic resonances as breakpoints of
+      // the searches' k grid (AeroSource::breakpoints, flutter/k_grid.hpp).
+      AeroCache* tables = &cache;
+      it = interpolated
+               .emplace(key, AeroSource::tables([tables](double k) { return tables->table(k); },
+                                                "subsonic (direct tables)",
+                                                AeroSource::subsonic(geometry, mach_number)
+                                                    .breakpoints(blades, range.k_min, range.k_max)))
+               .first;
+    }
     if (it == interpolated.end()) {
       const auto start = std::chrono::steady_clock::now();
       const auto interpolant = std::make_shared<AeroInterpolant>(
@@ -149,8 +154,10 @@ RootLocus FlutterEngine::root_locus(const BladeRow& row, const KRange& range, Ei
   o.spacing = range.logarithmic ? KSpacing::Logarithmic : KSpacing::Linear;
   o.eigen = make_eigen_strategy(*eigen_backend(eigen_method(impl_->method)));
   path = describe_eigen_path(row, o.eigen);
-  AeroCache& tables = impl_->range_source(range).flutter_tables(row.size(), row.blades.front().a,
-                                                                range.k_min, range.k_max);
+  AeroSource& source = impl_->range_source(range);
+  o.breakpoints = source.breakpoints(row.size(), range.k_min, range.k_max);
+  AeroCache& tables =
+      source.flutter_tables(row.size(), row.blades.front().a, range.k_min, range.k_max);
   return compute_root_locus(row, tables, o);
 }
 

@@ -112,6 +112,34 @@ BENCHMARK(BM_FlutterSearchRotor12)
     ->Iterations(1)
     ->Unit(benchmark::kSecond);
 
+// The same row through the library's fast flutter search, as the façade runs it for each
+// theory: FlutterSearchMode::Critical (eigenvalue-only scan + tail certificate, docs/flutter.md
+// 3b) on the automatic back-end, only the critical crossing refined, 60 k points on [0.05, 3];
+// tables as the façade reads them: range(0) = 0 Whitehead through its interpolant in ln k
+// (built inside the timed loop), else 100 M with a direct subsonic table per k (AeroCache).
+void BM_CriticalSearchRotor12(benchmark::State& state) {
+  namespace r12 = bladerow::test::rotor12;
+  using namespace bladerow;
+  const BladeRow row = apply_deviations(r12::row(DofModel::Coupled), BladeField::OmegaAlpha,
+                                        random_normal_deviations(r12::kBlades, 0.005, 7));
+  FlutterOptions o = rotor12_search_options();
+  o.locus.eigen = make_eigen_strategy(EigenBackend::Automatic);
+  o.refine_all = false;
+  o.search = FlutterSearchMode::Critical;
+  const double mach = state.range(0) / 100.0;
+  FlutterSummary s;
+  for (auto _ : state) {
+    AeroCache aero(mach == 0.0 ? interpolated_whitehead_aero(r12::geometry(), row.size(), 0.0,
+                                                             o.locus.k_min, o.locus.k_max)
+                               : subsonic_aero(r12::geometry(), row.size(), 0.0, mach));
+    s = find_flutter(row, aero, o);
+    benchmark::DoNotOptimize(s.crossings.data());
+  }
+  bladerow::bench::search_counters(state, s);
+  state.SetLabel(s.path + " " + s.search + (s.certified ? " certified" : " uncertified"));
+}
+BENCHMARK(BM_CriticalSearchRotor12)->Arg(0)->Arg(70)->Iterations(1)->Unit(benchmark::kSecond);
+
 // The subsonic interpolant for the Rotor-12 row (N = 56, a = 0, k in [0.05, 3]) at 100 M =
 // range(0): the build (counters: direct single-(k, beta) evaluations, pieces, nodes, the tail
 // estimate) and one table evaluation (a new k each call).

@@ -4,8 +4,10 @@
 // interpolated tables and picks its path itself).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 
+#include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/flutter/aero_cache.hpp"
 #include "bladerow/flutter/eigen_strategy.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
@@ -88,6 +90,44 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
   EXPECT_EQ(got.path, "dense-physical");
   FlutterSummary ref = reference_search(p.row, p.k_range, EigenBackend::DensePhysical);
   expect_same_critical(got, ref);
+}
+
+// Subsonic tables have a square-root cusp at every acoustic resonance (docs/compressible.md §3)
+// and a branch's mu_bar its extreme there. On the Rotor-12 row (N = 56 coupled, random sigma =
+// 0.5 % on omega_alpha, seed 7, zeta = 0.002) at M = 0.7 one branch is unstable only on
+// k ~ [0.66369, 0.66511], which ends 6e-6 past beta_13's resonance (k = 0.665102): the façade
+// puts grid points beside every resonance (AeroSource::breakpoints, flutter/k_grid.hpp) and finds
+// it from a 4-point grid, equal to a dense E-matrix search on a fine grid inside that interval;
+// the same coarse search without the breakpoints steps over it.
+TEST(FacadeFlutter, SubsonicSearchFindsTheCrossingBesideAResonance) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the N = 56 subsonic tables and E-matrix reference are too slow under ASan "
+                  "(KGrid.BreakpointsAddPointsOnBothSides runs the grid there)";
+#endif
+  const BladeRow row = random_row(56, DofModel::Coupled, 0.002, 0.005, 7);
+  Problem p(row, AeroSource::subsonic(r12::geometry(), 0.7));
+  p.k_range = {0.55, 0.8, 4};
+  ASSERT_EQ(p.aero.breakpoints(56, 0.55, 0.8).size(), 6u);  // beta_11 .. beta_15, beta_53
+  const FlutterResult got = solve_flutter(p, critical_only());
+
+  AeroCache direct(subsonic_aero(r12::geometry(), 56, 0.0, 0.7));
+  FlutterOptions o;
+  o.locus.k_min = 0.6632;
+  o.locus.k_max = 0.6656;
+  o.locus.k_points = 16;  // ~9 points inside the unstable interval, no resonance inside
+  o.mu_tolerance = 1e-13;
+  o.refine_all = false;
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DenseEMatrix);
+  const FlutterSummary fine = find_flutter(row, direct, o);
+  expect_same_critical(got, fine);
+
+  o.locus.k_min = 0.55;
+  o.locus.k_max = 0.8;
+  o.locus.k_points = 4;
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+  const FlutterSummary blind = find_flutter(row, direct, o);  // no breakpoints
+  EXPECT_FALSE(blind.critical() && std::abs(blind.critical()->k / fine.critical()->k - 1) < 1e-3)
+      << blind.BriefReport();
 }
 
 // Method::Krylov: the least-stable subset path; the same V_F as the dense search, and the status

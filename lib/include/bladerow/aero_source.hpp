@@ -25,6 +25,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "bladerow/aero/cascade_geometry.hpp"
 #include "bladerow/aero/whitehead.hpp"
@@ -46,8 +47,12 @@ class AeroSource {
   /// options.terms: the pressure modes of the reference blade, as for Whitehead (0: default).
   static AeroSource subsonic(const CascadeGeometry& geometry, double mach,
                              const AeroOptions& options = {});
-  /// Throws std::invalid_argument when fn is empty.
-  static AeroSource tables(AeroTableFn fn, std::string name = "user tables");
+  /// Throws std::invalid_argument when fn is empty or a breakpoint is not finite.
+  /// breakpoints: the k where fn's tables are not smooth in k (e.g. subsonic tables' acoustic
+  /// resonances, resonant_frequencies in aero/subsonic_source.hpp); flutter searches put grid
+  /// points beside each (RootLocusOptions::breakpoints).
+  static AeroSource tables(AeroTableFn fn, std::string name = "user tables",
+                           std::vector<double> breakpoints = {});
 
   /// "whitehead", "subsonic", the user's name, or "none".
   std::string name() const;
@@ -58,6 +63,11 @@ class AeroSource {
   /// The source's AeroOptions (Whitehead and subsonic; defaults otherwise).
   AeroOptions options() const;
   bool empty() const { return state_ == nullptr; }
+  /// The k in (k_min, k_max) where this source's tables for a row of `blades` blades are not
+  /// smooth, ascending: subsonic (M > 0): every beta_r = 2 pi r / blades's acoustic resonances
+  /// (the square-root cusps, docs/compressible.md §3); tables: the breakpoints given that lie
+  /// in the range; Whitehead: none.
+  std::vector<double> breakpoints(int blades, double k_min, double k_max) const;
 
   /// The table at k for a row of `blades` blades with blade 0's axis `axis` (Whitehead: about
   /// that axis), computed on first use. Throws std::invalid_argument for an empty source or a

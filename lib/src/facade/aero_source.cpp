@@ -1,5 +1,6 @@
 #include "bladerow/aero_source.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -16,7 +17,8 @@ struct AeroSourceState {
   std::optional<CascadeGeometry> geometry;  // Whitehead, subsonic
   std::optional<double> mach;               // subsonic
   AeroOptions options;
-  AeroTableFn user;  // user tables
+  AeroTableFn user;                 // user tables
+  std::vector<double> breakpoints;  // user tables: where they are not smooth in k
 
   struct Key {
     int blades = 0;
@@ -54,13 +56,42 @@ AeroSource AeroSource::subsonic(const CascadeGeometry& geometry, double mach,
   return s;
 }
 
-AeroSource AeroSource::tables(AeroTableFn fn, std::string name) {
+AeroSource AeroSource::tables(AeroTableFn fn, std::string name, std::vector<double> breakpoints) {
   if (!fn) throw std::invalid_argument("AeroSource::tables: the table function is empty");
+  for (const double b : breakpoints) {
+    if (!std::isfinite(b)) {
+      throw std::invalid_argument("AeroSource::tables: breakpoints must be finite (got " +
+                                  detail::number(b) + ")");
+    }
+  }
   AeroSource s;
   s.state_ = std::make_shared<detail::AeroSourceState>();
   s.state_->name = std::move(name);
   s.state_->user = std::move(fn);
+  std::sort(breakpoints.begin(), breakpoints.end());
+  s.state_->breakpoints = std::move(breakpoints);
   return s;
+}
+
+std::vector<double> AeroSource::breakpoints(int blades, double k_min, double k_max) const {
+  std::vector<double> out;
+  if (!state_) return out;
+  if (state_->user) {
+    for (const double b : state_->breakpoints) {
+      if (b > k_min && b < k_max) out.push_back(b);
+    }
+    return out;
+  }
+  if (!state_->mach || !(*state_->mach > 0.0) || !state_->geometry || blades < 1) return out;
+  for (int r = 0; r < blades; ++r) {
+    const double beta = 2.0 * M_PI * r / blades;
+    for (const double k :
+         resonant_frequencies(*state_->geometry, beta, *state_->mach, k_min, k_max))
+      out.push_back(k);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 std::string AeroSource::name() const {

@@ -74,6 +74,9 @@ FlutterResult solve_flutter(Problem& problem, const AnalysisOptions& options) {
     o.locus.k_points = problem.k_range.points;
     o.locus.spacing = problem.k_range.spacing;
     o.locus.eigen = make_eigen_strategy(*eigen_backend(options.method));
+    // Grid points beside every k where the tables are not smooth (subsonic: the acoustic
+    // resonances' square-root cusps, where a branch's mu_bar has its extreme; k_grid.hpp).
+    o.locus.breakpoints = problem.aero.breakpoints(row.size(), o.locus.k_min, o.locus.k_max);
     AeroCache& aero =
         problem.aero.flutter_tables(row.size(), row.blades.front().a, o.locus.k_min, o.locus.k_max);
     const auto search = std::make_shared<const FlutterSummary>(find_flutter(row, aero, o));

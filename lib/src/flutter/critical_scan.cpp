@@ -201,7 +201,8 @@ std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralM
                                             AeroCache& aero, const FlutterOptions& options,
                                             SolveCounters& counters) {
   const RootLocusOptions& lo = options.locus;
-  const std::vector<double> grid = make_k_grid(lo.k_min, lo.k_max, lo.k_points, lo.spacing);
+  const std::vector<double> grid =
+      make_k_grid(lo.k_min, lo.k_max, lo.k_points, lo.spacing, lo.breakpoints);
   ScanPoint previous = scan_point(model, aero, grid.back(), counters);
   if (previous.unstable > 0) return std::nullopt;
 

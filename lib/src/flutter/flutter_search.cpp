@@ -228,8 +228,9 @@ FlutterSummary find_flutter(const BladeRow& row, AeroCache& aero, const FlutterO
   // The least-stable subset's critical search (critical_scan.hpp, FrequencyFloorStop): this
   // locus, stopped where no eigenvalue can cross slower than the best onset estimate (with a
   // margin; checked again against the refined speed below).
-  const std::vector<double> grid = make_k_grid(options.locus.k_min, options.locus.k_max,
-                                               options.locus.k_points, options.locus.spacing);
+  const std::vector<double> grid =
+      make_k_grid(options.locus.k_min, options.locus.k_max, options.locus.k_points,
+                  options.locus.spacing, options.locus.breakpoints);
   std::optional<detail::FrequencyFloorStop> floor_stop;
   detail::StopRule stop;
   if (subset_critical(*model, options)) {

@@ -1,5 +1,6 @@
 #include "bladerow/flutter/k_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,30 @@ std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing
   k.front() = k_min;
   k.back() = k_max;
   return k;
+}
+
+std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing spacing,
+                                const std::vector<double>& breakpoints) {
+  std::vector<double> k = make_k_grid(k_min, k_max, points, spacing);
+  if (breakpoints.empty()) return k;
+  for (const double b : breakpoints) {
+    if (!std::isfinite(b)) {
+      throw std::invalid_argument("make_k_grid: breakpoints must be finite (got " +
+                                  detail::format_value(b) + ")");
+    }
+    if (!(b > k_min && b < k_max)) continue;
+    for (const double x : {b * (1.0 - kBreakpointOffset), b * (1.0 + kBreakpointOffset)}) {
+      if (x > k_min && x < k_max) k.push_back(x);
+    }
+  }
+  std::sort(k.begin(), k.end());
+  std::vector<double> out;
+  out.reserve(k.size());
+  for (const double x : k) {
+    if (out.empty() || x - out.back() > 1e-12 * x) out.push_back(x);
+  }
+  out.back() = k_max;
+  return out;
 }
 
 double k_midpoint(double k_lo, double k_hi, KSpacing spacing) {

@@ -22,6 +22,9 @@ bool RootLocusOptions::IsValid(std::string* error) const {
                 format_value(k_max) + ")");
   }
   if (k_points < 2) return fail("k_points must be >= 2 (got " + std::to_string(k_points) + ")");
+  for (const double b : breakpoints) {
+    if (!std::isfinite(b)) return fail("breakpoints must be finite (got " + format_value(b) + ")");
+  }
   if (!eigen.solve) return fail("eigen.solve is empty (use make_eigen_strategy)");
   std::string tracking_error;
   if (!tracking.IsValid(&tracking_error)) return fail("tracking: " + tracking_error);

@@ -105,8 +105,8 @@ LocusTrace trace_locus(const SpectralModel& model, AeroCache& aero, const RootLo
                        const StopRule& stop) {
   const double aero_start = aero.seconds();
   const SolveCounters start_counters = counters;
-  const std::vector<double> grid =
-      make_k_grid(options.k_min, options.k_max, options.k_points, options.spacing);
+  const std::vector<double> grid = make_k_grid(options.k_min, options.k_max, options.k_points,
+                                               options.spacing, options.breakpoints);
 
   LocusTrace trace;
   RootLocus& locus = trace.locus;

@@ -212,8 +212,13 @@ void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<Sam
 
 /// Fills rec (the façade does not throw: its status is the record's).
 void flutter_record(const PreparedStudy& st, const BladeRow& row, SampleRecord& rec) {
-  Problem p(row, AeroSource::tables(st.flutter_tables, "study tables"));
-  p.k_range = st.spec.flutter->range;
+  const FlutterRange& range = st.spec.flutter->range;
+  // The source's acoustic resonances (M > 0) as the search grid's breakpoints, as the façade
+  // gives them for AeroSource::subsonic (flutter/k_grid.hpp).
+  Problem p(row,
+            AeroSource::tables(st.flutter_tables, "study tables",
+                               st.spec.aero.breakpoints(row.size(), range.k_min, range.k_max)));
+  p.k_range = range;
   // Only the flutter point is recorded: the critical search (flutter_search.hpp,
   // FlutterSearchMode) unless the study's options ask for another one.
   AnalysisOptions options = st.spec.flutter->options;

@@ -20,6 +20,20 @@ KSpacing KSpacingFromString(const std::string& name);
 std::vector<double> make_k_grid(double k_min, double k_max, int points,
                                 KSpacing spacing = KSpacing::Logarithmic);
 
+/// Relative offset of the two grid points beside a breakpoint: b (1 - offset), b (1 + offset).
+constexpr double kBreakpointOffset = 1e-6;
+
+/// make_k_grid(k_min, k_max, points, spacing) plus, for every breakpoint b with
+/// k_min < b < k_max, the two points b (1 -/+ kBreakpointOffset) that lie inside the range,
+/// merged ascending (a point within 1e-12 relative of one already there is dropped).
+/// Breakpoints are the k where the tables are not smooth in k — a subsonic source's acoustic
+/// resonances (aero/subsonic_source.hpp resonant_frequencies), where a coefficient has a
+/// square-root cusp and mu_bar of a branch its extreme: the locus's step rule assumes smooth
+/// tables between grid points, which holds on each side of a cusp but not across it. Throws
+/// std::invalid_argument as make_k_grid, or naming `breakpoints` for a non-finite value.
+std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing spacing,
+                                const std::vector<double>& breakpoints);
+
 /// The point between k_lo and k_hi that bisects the step in the grid's own measure:
 /// sqrt(k_lo k_hi) (Logarithmic) or (k_lo + k_hi)/2 (Linear).
 double k_midpoint(double k_lo, double k_hi, KSpacing spacing);
