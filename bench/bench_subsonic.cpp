@@ -13,6 +13,7 @@
 #include "bladerow/aero/subsonic_cascade.hpp"
 #include "bladerow/aero/subsonic_source.hpp"
 #include "bladerow/aero/whitehead.hpp"
+#include "bladerow/aero_source.hpp"
 #include "bladerow/flutter/aero_cache.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/structure/mistuning.hpp"
@@ -116,17 +117,25 @@ BENCHMARK(BM_FlutterSearchRotor12)
 // theory: FlutterSearchMode::Critical (eigenvalue-only scan + tail certificate, docs/flutter.md
 // 3b) on the automatic back-end, only the critical crossing refined, 60 k points on [0.05, 3];
 // tables as the façade reads them: range(0) = 0 Whitehead through its interpolant in ln k
-// (built inside the timed loop), else 100 M with a direct subsonic table per k (AeroCache).
+// (built inside the timed loop), else 100 M with a direct subsonic table per k (AeroCache) and
+// the resonances as grid breakpoints (AeroSource::breakpoints, docs/compressible.md §9);
+// range(1) = 0 undamped, 1 zeta = 0.002.
 void BM_CriticalSearchRotor12(benchmark::State& state) {
   namespace r12 = bladerow::test::rotor12;
   using namespace bladerow;
-  const BladeRow row = apply_deviations(r12::row(DofModel::Coupled), BladeField::OmegaAlpha,
-                                        random_normal_deviations(r12::kBlades, 0.005, 7));
+  const double zeta = state.range(1) == 0 ? 0.0 : 0.002;
+  const BladeRow row =
+      apply_deviations(r12::row(DofModel::Coupled, 0.0, r12::kOmegaHRatio, zeta),
+                       BladeField::OmegaAlpha, random_normal_deviations(r12::kBlades, 0.005, 7));
   FlutterOptions o = rotor12_search_options();
   o.locus.eigen = make_eigen_strategy(EigenBackend::Automatic);
   o.refine_all = false;
   o.search = FlutterSearchMode::Critical;
   const double mach = state.range(0) / 100.0;
+  if (mach > 0.0) {
+    o.locus.breakpoints = AeroSource::subsonic(r12::geometry(), mach)
+                              .breakpoints(row.size(), o.locus.k_min, o.locus.k_max);
+  }
   FlutterSummary s;
   for (auto _ : state) {
     AeroCache aero(mach == 0.0 ? interpolated_whitehead_aero(r12::geometry(), row.size(), 0.0,
@@ -138,7 +147,10 @@ void BM_CriticalSearchRotor12(benchmark::State& state) {
   bladerow::bench::search_counters(state, s);
   state.SetLabel(s.path + " " + s.search + (s.certified ? " certified" : " uncertified"));
 }
-BENCHMARK(BM_CriticalSearchRotor12)->Arg(0)->Arg(70)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_CriticalSearchRotor12)
+    ->ArgsProduct({{0, 70}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 // The subsonic interpolant for the Rotor-12 row (N = 56, a = 0, k in [0.05, 3]) at 100 M =
 // range(0): the build (counters: direct single-(k, beta) evaluations, pieces, nodes, the tail
