@@ -4,6 +4,9 @@
 // (the reference, FlutterSearchMode::AllBranches): the same V_F, k_F and nu_F to 1e-8.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <complex>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -157,6 +160,55 @@ TEST(TailCertificate, NeverCoversACrossingSlowerThanItsSpeed) {
   }
   EXPECT_GE(refusals, 3);
   EXPECT_GE(long_pieces, 8);
+}
+
+// Tables with a square-root cusp between the certificate's samples (a synthetic stand-in for a
+// subsonic source's acoustic resonance, docs/compressible.md §9): l_hh of every wave gains
+// i c (1 - sqrt(|k - b| / w))_+, which destabilises a bending mode on a window of ~1e-3 around
+// b = 0.3 at V ~ 1.18, slower than the row's torsion onset (V = 2.18 at k = 0.448). The samples
+// k_s / 1.05^j step over the window, so without the breakpoint the certificate covers the
+// crossing (the first check: this test can fail); given the breakpoint it samples beside the
+// cusp and stops above the crossing, and the critical search finds the dense E-matrix search's
+// V_F (the reference: every branch at every grid point, b (1 -/+ 1e-6) among them).
+TEST(TailCertificate, SamplesBesideTheBreakpointsOfTheTables) {
+  const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
+  const double b = 0.3, c = 10.0, w = 0.002;
+  const AeroTableFn smooth = interpolated_whitehead_aero(r12::geometry(), 12, 0.0, 0.05, 3.0);
+  AeroCache aero([&](double k) {
+    AeroTable t = smooth(k);
+    const double bump = std::max(0.0, 1.0 - std::sqrt(std::abs(k - b) / w));
+    for (AeroCoefficients& a : t.per_r) a.motion(0, 0) += std::complex<double>(0.0, c * bump);
+    return t;
+  });
+  const CriticalCase cc{12, Pattern::Random, DofModel::Coupled, 0.002, 0.05, 3.0, 80};
+  FlutterOptions o = options_for(cc, EigenBackend::DenseEMatrix, FlutterSearchMode::AllBranches);
+  o.locus.breakpoints = {b};
+  const FlutterSummary dense = find_flutter(row, aero, o);
+  ASSERT_NE(dense.critical(), nullptr) << dense.FullReport();
+  const FlutterCrossing bump = *dense.critical();
+  ASSERT_NEAR(bump.k, b, 2 * w) << dense.FullReport();
+  ASSERT_LT(bump.speed, 1.3);
+
+  const auto model =
+      detail::make_spectral_model(row, make_eigen_strategy(EigenBackend::DensePhysical));
+  const double speed = 2.1768;  // just below the torsion onset's, as the scan would try it
+  for (const double k_s : {0.44, 0.4, 0.36}) {
+    const detail::ModeSet set = model->solve(0, k_s, aero.table(k_s));
+    const double blind =
+        detail::certified_down_to(row, set.gamma, set.vectors, k_s, cc.k_min, speed, aero);
+    EXPECT_LT(blind, bump.k) << "k_s " << k_s << ": the samples no longer step over the cusp";
+    const double reach =
+        detail::certified_down_to(row, set.gamma, set.vectors, k_s, cc.k_min, speed, aero, {b});
+    EXPECT_GT(reach, bump.k) << "k_s " << k_s << ": covers the crossing at k " << bump.k;
+  }
+
+  o.locus.eigen = make_eigen_strategy(EigenBackend::DensePhysical);
+  o.search = FlutterSearchMode::Critical;
+  const FlutterSummary fast = find_flutter(row, aero, o);
+  ASSERT_NE(fast.critical(), nullptr) << fast.FullReport();
+  EXPECT_EQ(fast.search, "critical");
+  EXPECT_NEAR(fast.critical()->speed / bump.speed, 1.0, 1e-8) << fast.FullReport();
+  EXPECT_NEAR(fast.critical()->k / bump.k, 1.0, 1e-8);
 }
 
 TEST(CriticalSearch, ModeNamesRoundTrip) {

@@ -142,9 +142,9 @@ ModeSet resolve_step(const SpectralModel& model, AeroCache& aero, const FlutterO
 /// `start` (a solve with vectors at grid[at]) when there is one. Returns true when it reached
 /// grid[0]; otherwise `at` and `previous` are the last piece's point.
 bool certify_tail(const BladeRow& row, const SpectralModel& model, AeroCache& aero,
-                  const std::vector<double>& grid, double best, std::size_t& at,
-                  ScanPoint& previous, std::optional<ModeSet> start, FlutterSummary& out,
-                  SolveCounters& counters) {
+                  const std::vector<double>& grid, const std::vector<double>& breakpoints,
+                  double best, std::size_t& at, ScanPoint& previous, std::optional<ModeSet> start,
+                  FlutterSummary& out, SolveCounters& counters) {
   for (;;) {
     const double k = grid[at];
     if (!start || start->k != k) {
@@ -152,8 +152,8 @@ bool certify_tail(const BladeRow& row, const SpectralModel& model, AeroCache& ae
       ++out.certificate_solves;
       previous = point_of(k, start->gamma);
     }
-    const double reach =
-        certified_down_to(row, start->gamma, start->vectors, k, grid.front(), best, aero);
+    const double reach = certified_down_to(row, start->gamma, start->vectors, k, grid.front(), best,
+                                           aero, breakpoints);
     start.reset();
     if (reach <= grid.front()) return true;
     std::size_t j = at;
@@ -220,8 +220,8 @@ std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralM
   std::optional<ModeSet> with_vectors;  // a solve with vectors at grid[at], if the scan has one
   while (at > 0) {
     if (can_certify && wait == 0 && state.best < kInf) {
-      if (certify_tail(row, model, aero, grid, state.best, at, previous, std::move(with_vectors),
-                       out, counters)) {
+      if (certify_tail(row, model, aero, grid, lo.breakpoints, state.best, at, previous,
+                       std::move(with_vectors), out, counters)) {
         out.scan_stop_k = grid[at];
         out.tail_certificate = true;
         break;

@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "bladerow/flutter/k_grid.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/structure/dof_model.hpp"
 #include "linalg/dense_product.hpp"
@@ -139,11 +140,24 @@ bool range_clear(const SubInterval& s, double z_lo, double z_hi, Eigen::VectorXd
   return true;
 }
 
+/// The sample below k_prev: k_prev / kSampleRatio (k_min at the least), or the highest point
+/// beside a breakpoint (b (1 -/+ kBreakpointOffset), k_grid.hpp) above it, so that no
+/// sub-interval but the one between the two points beside b straddles a cusp of the tables.
+double next_sample(double k_prev, double k_min, const std::vector<double>& breakpoints) {
+  double k = std::max(k_min, k_prev / kSampleRatio);
+  for (const double b : breakpoints) {
+    for (const double p : {b * (1.0 - kBreakpointOffset), b * (1.0 + kBreakpointOffset)}) {
+      if (p > k && p < k_prev * (1.0 - 1e-12)) k = p;
+    }
+  }
+  return k;
+}
+
 }  // namespace
 
 double certified_down_to(const BladeRow& row, const std::vector<cd>& gamma,
                          const Eigen::MatrixXcd& w, double k_s, double k_min, double speed,
-                         AeroCache& aero) {
+                         AeroCache& aero, const std::vector<double>& breakpoints) {
   const int n = row.size();
   const int d = dofs_per_blade(row.dof);
   Eigen::MatrixXcd structure_d, g;
@@ -159,7 +173,7 @@ double certified_down_to(const BladeRow& row, const std::vector<cd>& gamma,
   double reached = k_s, k_prev = k_s;
   Eigen::MatrixXcd f_prev = Eigen::MatrixXcd::Zero(w.rows(), w.cols());  // F(k_s) = 0
   while (k_prev > k_min) {
-    const double k = std::max(k_min, k_prev / kSampleRatio);
+    const double k = next_sample(k_prev, k_min, breakpoints);
     const Eigen::MatrixXcd f = perturbation(l, r, wave_blocks(row, aero.evaluate(k)), base);
     const SubInterval s = bounds_of(gamma, f_prev, f);
     // The forbidden real set on [k, k_prev], with the threshold of its largest k (the
