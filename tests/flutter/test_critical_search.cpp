@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bladerow/aero/aero_interpolant.hpp"
+#include "bladerow/aero/subsonic_cascade.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
 #include "bladerow/structure/dof_model.hpp"
 #include "flutter/spectral_model.hpp"
@@ -209,6 +210,45 @@ TEST(TailCertificate, SamplesBesideTheBreakpointsOfTheTables) {
   EXPECT_EQ(fast.search, "critical");
   EXPECT_NEAR(fast.critical()->speed / bump.speed, 1.0, 1e-8) << fast.FullReport();
   EXPECT_NEAR(fast.critical()->k / bump.k, 1.0, 1e-8);
+}
+
+// A crossing exactly on a breakpoint. The source (smooth Whitehead tables plus an odd
+// square-root cusp c sgn(k - b) sqrt(|k - b|) on Im l_aa, c < 0 (the sign that adds no other
+// crossing nearby), b = the row's own onset k_F) refuses every k within 1e-9 b of b, as a
+// subsonic source refuses an acoustic resonance. The grid's
+// points b (1 -/+ 1e-6) bracket the crossing and the secant through them lands on b: the
+// refinement must keep its trial points off b, and stop at the gap with the crossing pinned to
+// ~1e-7, its speed the smooth search's (the cusp term vanishes at b).
+TEST(CriticalSearch, RefinementStaysOffABreakpoint) {
+  const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
+  const AeroTableFn smooth = interpolated_whitehead_aero(r12::geometry(), 12, 0.0, 0.05, 3.0);
+  const CriticalCase cc{12, Pattern::Random, DofModel::Coupled, 0.002, 0.3, 1.6, 10};
+  AeroCache plain(smooth);
+  const FlutterSummary ref = find_flutter(
+      row, plain, options_for(cc, EigenBackend::DensePhysical, FlutterSearchMode::Critical));
+  ASSERT_NE(ref.critical(), nullptr) << ref.FullReport();
+  const double b = ref.critical()->k;
+  for (const double c : {-0.05, -0.5}) {
+    AeroCache aero([&](double k) {
+      if (std::abs(k - b) < 1e-9 * b) {
+        throw AcousticResonanceError("on the synthetic resonance", 0.0, 0.0);
+      }
+      AeroTable t = smooth(k);
+      const double cusp = (k > b ? c : -c) * std::sqrt(std::abs(k - b));
+      for (AeroCoefficients& a : t.per_r) a.motion(1, 1) += std::complex<double>(0.0, cusp);
+      return t;
+    });
+    for (const FlutterSearchMode mode :
+         {FlutterSearchMode::Critical, FlutterSearchMode::AllBranches}) {
+      FlutterOptions o = options_for(cc, EigenBackend::DensePhysical, mode);
+      o.locus.breakpoints = {b};
+      FlutterSummary got;
+      ASSERT_NO_THROW(got = find_flutter(row, aero, o)) << "c " << c;
+      ASSERT_NE(got.critical(), nullptr) << got.FullReport();
+      EXPECT_NEAR(got.critical()->k / b, 1.0, 2e-7) << "c " << c << got.FullReport();
+      EXPECT_NEAR(got.critical()->speed / ref.critical()->speed, 1.0, 1e-6) << got.FullReport();
+    }
+  }
 }
 
 TEST(CriticalSearch, ModeNamesRoundTrip) {

@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "flutter/branch_matching.hpp"
 
@@ -108,6 +109,38 @@ FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const B
   return c;
 }
 
+/// Relative distance kept between a trial point and a breakpoint (RootLocusOptions::
+/// breakpoints): a subsonic source refuses a k on an acoustic resonance (AcousticResonanceError,
+/// |beta - beta_res| < 1e-9 rad; beta_res is proportional to k, so 1e-7 relative is >= 1e-9 rad
+/// for every resonant angle above 0.01 rad), and the bisection of the bracket b (1 -/+ 1e-6)
+/// around one lands on b itself.
+constexpr double kBreakpointGap = 1e-7;
+
+/// The breakpoint within kBreakpointGap (relative) of k, or NaN.
+double breakpoint_near(double k, const std::vector<double>& breakpoints) {
+  for (const double p : breakpoints) {
+    if (std::abs(k - p) <= kBreakpointGap * p * (1.0 + 1e-9)) return p;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+/// A trial point k inside the bracket (lo, hi) off every breakpoint's gap: k itself, or the
+/// edge of the gap it lies in that is strictly inside the bracket, on the side of `best` (the
+/// best point so far) where both are; NaN when neither edge is (the bracket is the gap).
+double off_breakpoints(double k, double best, double lo, double hi,
+                       const std::vector<double>& breakpoints) {
+  const double p = breakpoint_near(k, breakpoints);
+  if (std::isnan(p)) return k;
+  const double below = p * (1.0 - kBreakpointGap), above = p * (1.0 + kBreakpointGap);
+  const double margin = 1e-12 * p;
+  const bool below_ok = below > lo + margin && below < hi - margin;
+  const bool above_ok = above > lo + margin && above < hi - margin;
+  if (below_ok && above_ok) return best >= p ? above : below;
+  if (below_ok) return below;
+  if (above_ok) return above;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
 }  // namespace
 
 BranchSample sample_of(const ModeSet& set, int b) {
@@ -188,7 +221,12 @@ FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
       d = m;
       e = m;
     }
-    const double k_next = b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol));
+    // No trial point on a breakpoint: none is left when the bracket is its gap (the crossing is
+    // on the cusp; k_uncertainty says how close).
+    const double k_next =
+        off_breakpoints(b.k + (std::abs(d) > tol ? d : (m > 0.0 ? tol : -tol)), b.k,
+                        std::min(b.k, c.k), std::max(b.k, c.k), options.breakpoints);
+    if (std::isnan(k_next)) break;
     bool was_ambiguous = false;
     BranchSample next = follow(model, aero, options, k_next, b, c, separation, expected_modes,
                                counters, was_ambiguous, last_table);

@@ -42,6 +42,12 @@ BranchSample sample_of(const ModeSet& set, int b);
 /// a quarter of the smaller bracket end's separation (the distance to that end's nearest other
 /// eigenvalue), so that it cannot be another branch; otherwise the group is solved in full and
 /// matched as before (branch_tracking.hpp's rules).
+///
+/// Breakpoints (options.breakpoints, a subsonic source's acoustic resonances): no trial point
+/// lies within 1e-7 (relative) of one — a trial there moves to that distance on the side of the
+/// best point — and when both bracket ends sit at the gap of the same breakpoint the iteration
+/// stops (the crossing is on the cusp: converged false unless |mu_bar| met the tolerance there,
+/// k_uncertainty ~ 2e-7 k).
 FlutterCrossing refine_crossing(const SpectralModel& model, AeroCache& aero,
                                 const RootLocusOptions& options, BranchSample lo, BranchSample hi,
                                 int expected_modes, double mu_tolerance, int max_iterations,
