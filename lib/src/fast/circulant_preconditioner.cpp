@@ -391,18 +391,12 @@ ReducedPreconditioner::ReducedPreconditioner(const RowImpedance& model, cd sigma
   for (cd& z : influence) z *= inv_n;
 
   // S~ in CSC: column (blade b, mistuned DOF j), rows (blade s, i) with circular |s - b| <= q.
-  const int width = std::min(2 * neighbours + 1, n), size = n * u;
+  const int size = n * u;
   std::vector<int> ap{0}, ai;
   std::vector<cd> values;
   std::vector<int> rows;
   for (int b = 0; b < n; ++b) {
-    rows.clear();
-    if (width == n) {
-      for (int s = 0; s < n; ++s) rows.push_back(s);
-    } else {
-      for (int o = -neighbours; o <= neighbours; ++o) rows.push_back(wrap(b + o, n));
-      std::sort(rows.begin(), rows.end());
-    }
+    circular_neighbours(b, neighbours, n, rows);
     const ImpedanceBlocks& blade = model.blade(b);
     for (int j = 0; j < u; ++j) {
       for (int s : rows) {

@@ -3,12 +3,26 @@
 // in compressed sparse columns, analysed (BTF + COLAMD) and factorised once. Implemented in
 // truncated_impedance.cpp beside the truncated impedance's own KLU use. Used by the reduced
 // shift preconditioner (reduced_preconditioner.hpp).
+#include <algorithm>
 #include <complex>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace bladerow::detail {
+
+/// The blades s of an n-blade row within circular distance q of blade t, ascending (all n when
+/// 2q + 1 >= n): the sparsity of one block column of a q-neighbour truncation (the truncated
+/// impedance and the reduced preconditioner's Schur complement).
+inline void circular_neighbours(int t, int q, int n, std::vector<int>& rows) {
+  rows.clear();
+  if (2 * q + 1 >= n) {
+    for (int s = 0; s < n; ++s) rows.push_back(s);
+    return;
+  }
+  for (int o = -q; o <= q; ++o) rows.push_back(((t + o) % n + n) % n);
+  std::sort(rows.begin(), rows.end());
+}
 
 class KluLU {
  public:

@@ -75,14 +75,7 @@ TruncatedImpedance::TruncatedImpedance(const RowImpedance& model, int neighbours
   p->ap.push_back(0);
   std::vector<int> rows;
   for (int t = 0; t < nb; ++t) {
-    // Blades s with circular distance <= q from t, ascending.
-    rows.clear();
-    if (width == nb) {
-      for (int s = 0; s < nb; ++s) rows.push_back(s);
-    } else {
-      for (int o = -neighbours; o <= neighbours; ++o) rows.push_back(((t + o) % nb + nb) % nb);
-      std::sort(rows.begin(), rows.end());
-    }
+    detail::circular_neighbours(t, neighbours, nb, rows);
     std::vector<Eigen::MatrixXcd> blocks;
     blocks.reserve(rows.size());
     for (int s : rows) {
