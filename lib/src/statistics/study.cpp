@@ -213,11 +213,7 @@ void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<Sam
 /// Fills rec (the façade does not throw: its status is the record's).
 void flutter_record(const PreparedStudy& st, const BladeRow& row, SampleRecord& rec) {
   const FlutterRange& range = st.spec.flutter->range;
-  // The source's acoustic resonances (M > 0) as the search grid's breakpoints, as the façade
-  // gives them for AeroSource::subsonic (flutter/k_grid.hpp).
-  Problem p(row,
-            AeroSource::tables(st.flutter_tables, "study tables",
-                               st.spec.aero.breakpoints(row.size(), range.k_min, range.k_max)));
+  Problem p(row, AeroSource::tables(st.flutter_tables, "study tables", st.flutter_breakpoints));
   p.k_range = range;
   // Only the flutter point is recorded: the critical search (flutter_search.hpp,
   // FlutterSearchMode) unless the study's options ask for another one.
@@ -286,7 +282,13 @@ PreparedStudy prepare_study(const StudySpec& spec) {
     st.modes_table = s.aero.table(n, axis, s.modes->k);
     st.modes_aero = physical_aero(s.tuned, st.modes_table, s.modes->k);
   }
-  if (s.flutter) st.flutter_tables = flutter_source(s, st.flutter_tables_path);
+  if (s.flutter) {
+    st.flutter_tables = flutter_source(s, st.flutter_tables_path);
+    // The source's acoustic resonances (M > 0) as the search grid's breakpoints, as the façade
+    // gives them for AeroSource::subsonic (flutter/k_grid.hpp); every sample has the same N.
+    st.flutter_breakpoints =
+        s.aero.breakpoints(s.tuned.size(), s.flutter->range.k_min, s.flutter->range.k_max);
+  }
   return st;
 }
 

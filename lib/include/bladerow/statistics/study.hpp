@@ -108,6 +108,9 @@ struct PreparedStudy {
   PhysicalAero modes_aero;
   std::vector<BandPeak> tuned_peaks;  ///< one per response->engine_orders entry
   AeroTableFn flutter_tables;         ///< thread-safe k -> table (flutter only)
+  /// AeroSource::breakpoints of the spec's source over the flutter range (M > 0: the acoustic
+  /// resonances of every beta_r), the searches' grid breakpoints (flutter only).
+  std::vector<double> flutter_breakpoints;
   /// Which tables the searches read: "whitehead-interpolant", "subsonic-interpolant",
   /// "direct" (subsonic or user tables; a sentence says why for a subsonic source), or empty
   /// without [flutter].
