@@ -91,10 +91,11 @@ struct FlutterEngine::Impl {
       // the searches' k grid (AeroSource::breakpoints, flutter/k_grid.hpp).
       AeroCache* tables = &cache;
       it = interpolated
-               .emplace(key, AeroSource::tables([tables](double k) { return tables->table(k); },
-                                                "subsonic (direct tables)",
-                                                AeroSource::subsonic(geometry, mach_number)
-                                                    .breakpoints(blades, range.k_min, range.k_max)))
+               .emplace(key,
+                        AeroSource::tables([tables](double k) { return tables->table(k); },
+                                           "subsonic (direct tables)",
+                                           row_resonant_frequencies(geometry, blades, mach_number,
+                                                                    range.k_min, range.k_max)))
                .first;
     }
     if (it == interpolated.end()) {

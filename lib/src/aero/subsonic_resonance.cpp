@@ -12,8 +12,10 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "bladerow/aero/subsonic_cascade.hpp"
+#include "bladerow/aero/subsonic_source.hpp"
 
 namespace bladerow {
 
@@ -59,6 +61,20 @@ double AcousticResonances::distance(double beta) const {
   double d = std::numeric_limits<double>::infinity();
   for (double b : betas) d = std::min(d, std::abs(std::remainder(beta - b, 2.0 * M_PI)));
   return d;
+}
+
+std::vector<double> row_resonant_frequencies(const CascadeGeometry& geometry, int blades,
+                                             double mach, double k_min, double k_max) {
+  std::vector<double> out;
+  if (!(mach > 0.0)) return out;
+  for (int r = 0; r < blades; ++r) {
+    const double beta = 2.0 * M_PI * r / blades;
+    for (const double k : resonant_frequencies(geometry, beta, mach, k_min, k_max))
+      out.push_back(k);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 }  // namespace bladerow

@@ -82,16 +82,8 @@ std::vector<double> AeroSource::breakpoints(int blades, double k_min, double k_m
     }
     return out;
   }
-  if (!state_->mach || !(*state_->mach > 0.0) || !state_->geometry || blades < 1) return out;
-  for (int r = 0; r < blades; ++r) {
-    const double beta = 2.0 * M_PI * r / blades;
-    for (const double k :
-         resonant_frequencies(*state_->geometry, beta, *state_->mach, k_min, k_max))
-      out.push_back(k);
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
+  if (!state_->mach || !state_->geometry || blades < 1) return out;
+  return row_resonant_frequencies(*state_->geometry, blades, *state_->mach, k_min, k_max);
 }
 
 std::string AeroSource::name() const {

@@ -58,6 +58,12 @@ std::function<AeroTable(double)> subsonic_aero(const CascadeGeometry& geometry, 
 std::vector<double> resonant_frequencies(const CascadeGeometry& geometry, double beta, double mach,
                                          double k_min, double k_max);
 
+/// resonant_frequencies of every beta_r = 2 pi r / N, r = 0 .. blades - 1, merged ascending
+/// with duplicates removed: the k in (k_min, k_max) where a travelling wave of an N-blade row
+/// meets an acoustic resonance (AeroSource::breakpoints of a subsonic source). Empty at M = 0.
+std::vector<double> row_resonant_frequencies(const CascadeGeometry& geometry, int blades,
+                                             double mach, double k_min, double k_max);
+
 struct SubsonicInterpolantOptions {
   /// Target of the tail estimate (relative, header comment), in [1e-13, 1e-2].
   double tolerance = 1e-10;
