@@ -102,7 +102,7 @@ TEST(FacadeFlutter, RandomRow56EqualsTheDensePhysicalSearchOnDirectTables) {
 TEST(FacadeFlutter, SubsonicSearchFindsTheCrossingBesideAResonance) {
 #if defined(__SANITIZE_ADDRESS__)
   GTEST_SKIP() << "the N = 56 subsonic tables and E-matrix reference are too slow under ASan "
-                  "(KGrid.BreakpointsAddPointsOnBothSides runs the grid there)";
+                  "(KGrid.BreakpointsAddAPointBesideEach runs the grid there)";
 #endif
   const BladeRow row = random_row(56, DofModel::Coupled, 0.002, 0.005, 7);
   Problem p(row, AeroSource::subsonic(r12::geometry(), 0.7));

@@ -170,7 +170,7 @@ TEST(TailCertificate, NeverCoversACrossingSlowerThanItsSpeed) {
 // k_s / 1.05^j step over the window, so without the breakpoint the certificate covers the
 // crossing (the first check: this test can fail); given the breakpoint it samples beside the
 // cusp and stops above the crossing, and the critical search finds the dense E-matrix search's
-// V_F (the reference: every branch at every grid point, b (1 -/+ 1e-6) among them).
+// V_F (the reference: every branch at every grid point, b (1 - 1e-6) among them).
 TEST(TailCertificate, SamplesBesideTheBreakpointsOfTheTables) {
   const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
   const double b = 0.3, c = 10.0, w = 0.002;
@@ -215,10 +215,10 @@ TEST(TailCertificate, SamplesBesideTheBreakpointsOfTheTables) {
 // A crossing exactly on a breakpoint. The source (smooth Whitehead tables plus an odd
 // square-root cusp c sgn(k - b) sqrt(|k - b|) on Im l_aa, c < 0 (the sign that adds no other
 // crossing nearby), b = the row's own onset k_F) refuses every k within 1e-9 b of b, as a
-// subsonic source refuses an acoustic resonance. The grid's
-// points b (1 -/+ 1e-6) bracket the crossing and the secant through them lands on b: the
-// refinement must keep its trial points off b, and stop at the gap with the crossing pinned to
-// ~1e-7, its speed the smooth search's (the cusp term vanishes at b).
+// subsonic source refuses an acoustic resonance. Brent's
+// iterates from the bracket at b (1 - 1e-6) approach b without bound: the refinement must keep
+// its trial points off b, and stop at the gap with the crossing pinned to ~1e-7, its speed the
+// smooth search's (the cusp term vanishes at b).
 TEST(CriticalSearch, RefinementStaysOffABreakpoint) {
   const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
   const AeroTableFn smooth = interpolated_whitehead_aero(r12::geometry(), 12, 0.0, 0.05, 3.0);

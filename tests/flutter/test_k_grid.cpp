@@ -28,18 +28,15 @@ TEST(KGrid, LinearAndNested) {
   for (std::size_t i = 0; i < coarse.size(); ++i) EXPECT_EQ(coarse[i], fine[4 * i]);
 }
 
-// Breakpoints add b (1 -/+ kBreakpointOffset) inside the range only, ascending, the plain grid
-// kept; a breakpoint outside (k_min, k_max) or on an end adds nothing; NaN is refused.
-TEST(KGrid, BreakpointsAddPointsOnBothSides) {
+// Breakpoints add b (1 - kBreakpointOffset) inside the range only, ascending, the plain grid
+// kept; a breakpoint outside (k_min, k_max) or on an end, or whose point would lie below k_min,
+// adds nothing; NaN is refused.
+TEST(KGrid, BreakpointsAddAPointBesideEach) {
   const auto plain = make_k_grid(0.2, 2.0, 5);
   const auto k = make_k_grid(0.2, 2.0, 5, KSpacing::Logarithmic, {1.3, 0.1, 2.0, 0.2 + 1e-8, 0.7});
   const double d = kBreakpointOffset;
   std::vector<double> expected = plain;
-  for (double b : {1.3, 0.7}) {
-    expected.push_back(b * (1 - d));
-    expected.push_back(b * (1 + d));
-  }
-  expected.push_back((0.2 + 1e-8) * (1 + d));  // its lower neighbour would lie below k_min
+  for (double b : {1.3, 0.7}) expected.push_back(b * (1 - d));
   std::sort(expected.begin(), expected.end());
   ASSERT_EQ(k.size(), expected.size());
   for (std::size_t i = 0; i < k.size(); ++i) EXPECT_EQ(k[i], expected[i]) << i;

@@ -112,8 +112,8 @@ FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const B
 /// Relative distance kept between a trial point and a breakpoint (RootLocusOptions::
 /// breakpoints): a subsonic source refuses a k on an acoustic resonance (AcousticResonanceError,
 /// |beta - beta_res| < 1e-9 rad; beta_res is proportional to k, so 1e-7 relative is >= 1e-9 rad
-/// for every resonant angle above 0.01 rad), and the bisection of the bracket b (1 -/+ 1e-6)
-/// around one lands on b itself.
+/// for every resonant angle above 0.01 rad), and Brent's iterates approach a crossing on the
+/// cusp's tip without bound.
 constexpr double kBreakpointGap = 1e-7;
 
 /// The breakpoint within kBreakpointGap (relative) of k, or NaN.

@@ -60,9 +60,8 @@ std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing
                                   detail::format_value(b) + ")");
     }
     if (!(b > k_min && b < k_max)) continue;
-    for (const double x : {b * (1.0 - kBreakpointOffset), b * (1.0 + kBreakpointOffset)}) {
-      if (x > k_min && x < k_max) k.push_back(x);
-    }
+    const double x = b * (1.0 - kBreakpointOffset);
+    if (x > k_min && x < k_max) k.push_back(x);
   }
   std::sort(k.begin(), k.end());
   std::vector<double> out;

@@ -141,14 +141,13 @@ bool range_clear(const SubInterval& s, double z_lo, double z_hi, Eigen::VectorXd
 }
 
 /// The sample below k_prev: k_prev / kSampleRatio (k_min at the least), or the highest point
-/// beside a breakpoint (b (1 -/+ kBreakpointOffset), k_grid.hpp) above it, so that no
-/// sub-interval but the one between the two points beside b straddles a cusp of the tables.
+/// beside a breakpoint (b (1 - kBreakpointOffset), k_grid.hpp) above it, so that every
+/// sub-interval holds at most one cusp of the tables, at its lower end.
 double next_sample(double k_prev, double k_min, const std::vector<double>& breakpoints) {
   double k = std::max(k_min, k_prev / kSampleRatio);
   for (const double b : breakpoints) {
-    for (const double p : {b * (1.0 - kBreakpointOffset), b * (1.0 + kBreakpointOffset)}) {
-      if (p > k && p < k_prev * (1.0 - 1e-12)) k = p;
-    }
+    const double p = b * (1.0 - kBreakpointOffset);
+    if (p > k && p < k_prev * (1.0 - 1e-12)) k = p;
   }
   return k;
 }

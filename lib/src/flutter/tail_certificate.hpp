@@ -15,9 +15,9 @@
 // imaginary part of every entry of F move monotonically (the tables are smooth in ln k,
 // aero_interpolant.hpp). Where they are not — a subsonic source's acoustic resonances, where
 // a coefficient has a square-root cusp (docs/compressible.md §3) — the caller passes the
-// breakpoints and the samples include the two points b (1 -/+ 1e-6) beside each (k_grid.hpp),
-// so that every sub-interval lies on one side of a cusp, but the one between those two points
-// (2e-6 wide, where the box misses the cusp's tip by O(|C| sqrt(1e-6)), C its coefficient). On the
+// breakpoints and the samples include the point b (1 - 1e-6) beside each (k_grid.hpp), so that
+// a sub-interval holds a cusp only at its lower end, its tip within O(|C| sqrt(1e-6)) of that
+// sample (C the cusp's coefficient) and one monotone side above it. On the
 // sub-interval [k_{j+1}, k_j] each centre c_i(k) = Lambda_i + F_ii(k) then lies in the box B_i
 // spanned by its two sample values, and |F_ij(k)| <= u_ij = |max|Re F_ij| + i max|Im F_ij|| over
 // the two samples (i != j). Write Lambda + F = C + O (C the diagonal). For real z with delta_i =

@@ -20,17 +20,21 @@ KSpacing KSpacingFromString(const std::string& name);
 std::vector<double> make_k_grid(double k_min, double k_max, int points,
                                 KSpacing spacing = KSpacing::Logarithmic);
 
-/// Relative offset of the two grid points beside a breakpoint: b (1 - offset), b (1 + offset).
+/// Relative offset of the grid point beside a breakpoint: b (1 - offset).
 constexpr double kBreakpointOffset = 1e-6;
 
 /// make_k_grid(k_min, k_max, points, spacing) plus, for every breakpoint b with
-/// k_min < b < k_max, the two points b (1 -/+ kBreakpointOffset) that lie inside the range,
-/// merged ascending (a point within 1e-12 relative of one already there is dropped).
-/// Breakpoints are the k where the tables are not smooth in k — a subsonic source's acoustic
-/// resonances (aero/subsonic_source.hpp resonant_frequencies), where a coefficient has a
-/// square-root cusp and mu_bar of a branch its extreme: the locus's step rule assumes smooth
-/// tables between grid points, which holds on each side of a cusp but not across it. Throws
-/// std::invalid_argument as make_k_grid, or naming `breakpoints` for a non-finite value.
+/// k_min < b < k_max, the point b (1 - kBreakpointOffset) when it lies inside the range, merged
+/// ascending (a point within 1e-12 relative of one already there is dropped). Breakpoints are
+/// the k where the tables are not smooth in k — a subsonic source's acoustic resonances
+/// (aero/subsonic_source.hpp row_resonant_frequencies), where a coefficient has a square-root
+/// cusp l_res + C_-/+ sqrt(|k - b|) (continuous, the same l_res from both sides) and mu_bar of a
+/// branch its extreme: the locus's step rule assumes smooth tables between grid points, which
+/// holds on each side of a cusp but not across it. The point beside b samples the cusp's tip to
+/// O(|C| sqrt(1e-6)); the step from it to the next point up then holds the tip at its lower end
+/// and one monotone side of the cusp, as the step from b (1 + 1e-6) would (within the same
+/// O(|C| sqrt(1e-6))), so one point per breakpoint serves both sides (docs/compressible.md §9).
+/// Throws std::invalid_argument as make_k_grid, or naming `breakpoints` for a non-finite value.
 std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing spacing,
                                 const std::vector<double>& breakpoints);
 

@@ -32,7 +32,7 @@ struct RootLocusOptions {
   BranchTrackingOptions tracking;
   EigenStrategy eigen = make_eigen_strategy(EigenBackend::Automatic);
   /// k where the tables are not smooth (a subsonic source's acoustic resonances): the grid
-  /// gets a point just beside each on both sides (k_grid.hpp). The façade's solve_flutter fills
+  /// gets a point just beside each (b (1 - 1e-6), k_grid.hpp). The façade's solve_flutter fills
   /// it for AeroSource::subsonic; set it when passing subsonic tables to find_flutter directly.
   std::vector<double> breakpoints;
   /// Store every mode shape at every k (RootLocus::modes); memory ~ (N d) (2N) 16 bytes per k.
