@@ -15,4 +15,5 @@ bladerow_add_test(test_aero_subsonic
   test_subsonic_resonance.cpp
   test_subsonic_lattice.cpp
   test_subsonic_possio.cpp
+  test_lerch_tail.cpp
   subsonic_lattice.cpp)

@@ -189,17 +189,18 @@ cdouble direct_row_difference(const detail::SubsonicFrame& f, double beta2, doub
 }
 
 // RowDifference (far modes in real arithmetic, per-phase mode constants, recurrences) against
-// the direct mode-by-mode sum: M 0.3-0.9, k 0.05-3, s/c 0.5-2, stagger 0-70 deg, chord points
-// down to 2e-3 from blade 0 (thousands of modes), one phase 1e-6 from an acoustic resonance.
+// the direct mode-by-mode sum: M 0.1-0.9, k 0.05-3, s/c 0.5-2, stagger 0-70 deg, chord points
+// down to 4e-4 from blade 0 (up to ~10^5 modes; the points within ~2/(8 kappa + 2 pi/s'') of
+// blade 0 take the far modes' closed-form tail, lerch_tail.hpp, the others the direct sum), one
+// phase 1e-6 from an acoustic resonance (two phases of one frame: the kept tail coefficients).
 TEST(SubsonicKernel, RowDifferenceEqualsDirectModeSum) {
   struct K {
     double s, xi_deg, k, M, beta;
   };
-  std::vector<K> ks = {{1.068, 55.6, 0.5, 0.7, 1.3},
-                       {1.0, 0.0, 0.05, 0.3, 2.9},
-                       {4.0, 70.0, 3.0, 0.9, 0.4},
-                       {2.0, 30.0, 1.0, 0.5, 5.5},
-                       {1.068, 55.6, 1.0, 0.7, 0.0}};
+  std::vector<K> ks = {{1.068, 55.6, 0.5, 0.7, 1.3}, {1.0, 0.0, 0.05, 0.3, 2.9},
+                       {4.0, 70.0, 3.0, 0.9, 0.4},   {2.0, 30.0, 1.0, 0.5, 5.5},
+                       {1.068, 55.6, 1.0, 0.7, 0.0}, {1.0, 0.0, 0.05, 0.1, 2.9},
+                       {2.0, 35.0, 3.0, 0.5, 1.0},   {1.068, 55.6, 0.2, 0.9, 6.0}};
   {  // beside a resonance: beta = beta_+ + 1e-6 at s/c 0.534, 55.6 deg, k = 1, M = 0.7
     CascadeGeometry g;
     g.gap_chord = 0.534;
@@ -213,7 +214,10 @@ TEST(SubsonicKernel, RowDifferenceEqualsDirectModeSum) {
     const detail::RowDifference row(f, b2);
     std::vector<cdouble> got, ref;
     double scale = 0.0;
-    for (double t : {-1.9, -0.7, -0.05, -2e-3, 3e-3, 0.02, 0.3, 1.2, 1.999}) {
+    for (double t :
+         {-1.9, -0.7, -0.15, -0.05, -2e-3, -4e-4, 5e-4, 3e-3, 0.02, 0.1, 0.3, 1.2, 1.999}) {
+      // (at s/c 2, 70 deg, M = 0.9 these would need more than the kernel's 400,000 modes)
+      if (c.s > 2.0 && std::abs(t) < 1e-3) continue;
       got.push_back(row(t));
       ref.push_back(direct_row_difference(f, b2, t));
       scale = std::max(scale, std::abs(ref.back()));

@@ -1,11 +1,14 @@
 #include "aero/subsonic_kernel.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
+#include "aero/lerch_tail.hpp"
 #include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
@@ -21,6 +24,62 @@ constexpr double kEulerGamma = 0.57721566490153286061;
 // (session 8: 40; the two agree to ~1e-15, test RowDifferenceEqualsDirectModeSum).
 constexpr double kDecay = 36.0;
 constexpr long kMaxModes = 400000;
+// The closed-form tail of the far modes (lerch_tail.hpp): from |sigma| >= max(8 kappa, ds/4)
+// on (kappa u <= 1/8: the u-series of the mode factor, radius 1/kappa, truncated after
+// kTailTerms = 20 terms leaves ~(1/7)^20 = 2e-17 of it; a >= 1/4 keeps zeta(m, a) <= 4^m), on
+// a side whose tail starts at |sigma_I| with |sigma_I| |t| <= kTailTau (the w-series' terms
+// reach ~e^{a |w| (1 + cos xi'')} of their sum: <= e^6 ulps) and ds |t| <= kTailW (the
+// w-series converges like (|w|/(2 pi))^n: ~36 negative orders), and only where the direct sum
+// would need more than kTailMinModes modes beyond the tail's start (below, it is cheaper).
+constexpr double kTailRho = 8.0, kTailTau = 3.0, kTailW = 2.0, kTailMinModes = 24.0;
+constexpr int kTailTerms = 20;
+
+// The negative orders the w-series needs at |w| with a |w| <= x: its terms fall like
+// (|w|/(2 pi))^N (the Bernoulli polynomials) and x^N/N! (their growth in a).
+int tail_negative_orders(double w_abs, double x) {
+  double p = 1.0, q = 1.0;
+  int N = 0;
+  while ((p > 1e-18 || q > 1e-18) && N < 58) {
+    ++N;
+    p *= w_abs / kTwoPi;
+    q *= x / N;
+  }
+  return N + 2;
+}
+
+// The chord point's tail coefficients of both sides (lerch_tail), kept per thread for the
+// last transformed problem (kappa, lattice) and chord point: every phase of a row reuses them.
+struct TailPoints {
+  double kappa = -1.0, s2 = 0.0, xi2 = 0.0;
+  std::unordered_map<double, std::array<LerchTail, 2>> points;
+};
+
+const std::array<LerchTail, 2>& tail_point(const SubsonicFrame& f, double as_max, double t) {
+  thread_local TailPoints cache;
+  if (cache.kappa != f.kappa || cache.s2 != f.s2 || cache.xi2 != f.xi2 ||
+      cache.points.size() > 4096) {
+    cache.points.clear();
+    cache.kappa = f.kappa;
+    cache.s2 = f.s2;
+    cache.xi2 = f.xi2;
+  }
+  auto it = cache.points.find(t);
+  if (it != cache.points.end()) return it->second;
+  const double c = std::cos(f.xi2), n = std::sin(f.xi2), ds = kTwoPi / f.s2;
+  const double z = std::abs(t) * c, st = t > 0.0 ? 1.0 : -1.0;
+  const int n_neg =
+      tail_negative_orders(ds * std::abs(t), std::min(kTailTau, as_max * std::abs(t)));
+  std::array<LerchTail, 2> tails;
+  cdouble b[kTailTerms + 1];
+  for (int side = 0; side < 2; ++side) {
+    const double sg = side == 0 ? 1.0 : -1.0;
+    far_factor_series(f.kappa, c, n, z, st * sg, kTailTerms, b);
+    double scale = 1.0;
+    for (int j = 0; j <= kTailTerms; ++j, scale /= ds) b[j] *= scale;
+    tails[side] = lerch_tail(b, kTailTerms, ds * cdouble(-z, sg * t * n), n_neg);
+  }
+  return cache.points.emplace(t, std::move(tails)).first->second;
+}
 
 // Gamma = sqrt(sigma^2 - kappa^2), Re >= 0; i sqrt(kappa^2 - sigma^2) on the cut-on side.
 cdouble helmholtz_gamma(double sigma, double kappa) {
@@ -35,25 +94,35 @@ cdouble mode_factor(double sigma, cdouble G, double c, double n, double st) {
   return v * v / G;
 }
 
-// One mode of sum_n e^{i n beta'} [F_H - F_L] on the chord point t (without -1/(2 s'')):
-// e^{i sigma t n''} [e^{-Gamma z} N(Gamma) - e^{-|sigma| z} N(|sigma|)], z = |t| c''.
-cdouble mode_difference(double sigma, double kappa, double t, double c, double n) {
+// One mode with |sigma| <= 2 kappa of sum_n e^{i n beta'} [F_H - F_L] on the chord point t
+// (without -1/(2 s'')): e^{i sigma t n''} [e^{-Gamma z} N(Gamma) - e^{-|sigma| z} N(|sigma|)],
+// z = |t| c'', given L = e^{i sigma t n'' - |sigma| z} (from the far chains' starts). Cut off
+// (|sigma| > kappa): e^{i sigma t n'' - Gamma z} = L e^{(|sigma| - Gamma) z}, |sigma| - Gamma =
+// kappa^2/(|sigma| + Gamma); cut on: a unit phasor.
+cdouble near_mode(double sigma, double kappa, double t, double c, double n, cdouble L) {
   const double st = t > 0.0 ? 1.0 : -1.0, z = std::abs(t) * c, as = std::abs(sigma);
   const cdouble G = helmholtz_gamma(sigma, kappa);
-  cdouble d;
-  if (as > 2.0 * kappa) {
-    // Stable difference: delta = |sigma| - Gamma = kappa^2 / (|sigma| + Gamma).
-    const double g = G.real(), delta = kappa * kappa / (as + g);
-    const cdouble dN = -delta * (sigma * sigma * c * c / (g * as) + n * n);
-    const cdouble NL = mode_factor(sigma, cdouble(as, 0.0), c, n, st);
-    d = std::exp(-g * z) * dN + NL * std::exp(-as * z) * std::expm1(delta * z);
-    return std::exp(cdouble(0.0, sigma * t * n)) * d;
-  }
-  // |sigma| <= 2 kappa: the phase e^{i sigma t n''} inside each exponential (two, not three).
-  const cdouble ph(0.0, sigma * t * n);
-  d = std::exp(ph - G * z) * mode_factor(sigma, G, c, n, st);
-  if (as > 0.0) d -= std::exp(ph - as * z) * mode_factor(sigma, cdouble(as, 0.0), c, n, st);
+  const cdouble H = as > kappa ? L * std::exp(kappa * kappa / (as + G.real()) * z)
+                               : std::polar(1.0, sigma * t * n - G.imag() * z);
+  cdouble d = H * mode_factor(sigma, G, c, n, st);
+  if (as > 0.0) d -= L * mode_factor(sigma, cdouble(as, 0.0), c, n, st);
   return d;
+}
+
+// 1/x as conj(x)/|x|^2 (no overflow guard: |x| within e^{-300} .. e^{300} here; std::complex
+// division goes through libgcc's scaled __divdc3).
+cdouble reciprocal(cdouble x) {
+  const double q = 1.0 / std::norm(x);
+  return {x.real() * q, -x.imag() * q};
+}
+
+// base^p, p >= 0, by squaring.
+cdouble power(cdouble base, long p) {
+  cdouble out(1.0);
+  for (; p > 0; p >>= 1, base *= base) {
+    if (p & 1) out *= base;
+  }
+  return out;
 }
 
 // int_{-inf}^{-2} e^{i khat t} (mode, t < 0) dt for one mode (without -1/(2 s'')).
@@ -192,28 +261,94 @@ RowDifference::RowDifference(const SubsonicFrame& frame, double beta_transformed
   // The far modes |sigma| > 2 kappa: m >= m_far_[0] and m <= m_far_[1].
   m_far_[0] = static_cast<long>(std::floor((2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) + 1;
   m_far_[1] = static_cast<long>(std::ceil((-2.0 * f_.kappa * f_.s2 - beta_) / kTwoPi)) - 1;
+  // The closed-form tails start at the first far mode with |sigma| >= tail_floor_ (a side's
+  // |sigma_i| = |sigma_0| + i ds).
+  ds_ = kTwoPi / f_.s2;
+  tail_floor_ = std::max(kTailRho * f_.kappa, 0.25 * ds_);
+  for (int side = 0; side < 2; ++side) {
+    const long step = side == 0 ? 1 : -1;
+    auto as_of = [&](long i) {
+      return std::abs((beta_ + kTwoPi * (m_far_[side] + i * step)) / f_.s2);
+    };
+    long i = std::max(0L, static_cast<long>(std::ceil((tail_floor_ - as_of(0)) / ds_)));
+    if (as_of(i) < tail_floor_) ++i;  // rounding
+    tail_i_[side] = i;
+    tail_a_[side] = as_of(i) / ds_;
+  }
+  tail_neg_ = tail_negative_orders(kTailW, kTailTau);
+}
+
+// Near blade 0 (few (mode, point) pairs of the far sum are elsewhere): side's tail there.
+bool RowDifference::closed_form_side(int side, double t) const {
+  const double at = std::abs(t), as = tail_a_[side] * ds_;
+  return f_.kappa > 0.0 && at * as <= kTailTau && at * ds_ <= kTailW &&
+         kDecay / (at * c_) >= as + kTailMinModes * ds_;
+}
+
+// The far modes of one side at t: the first tail_i_ directly (far_modes), the rest in closed
+// form; count = the direct sum's modes on this side (more than tail_i_ at a closed-form point).
+cdouble RowDifference::closed_far(int side, double t, cdouble r, long count, cdouble E0) const {
+  const long head = std::min(count, tail_i_[side]);
+  cdouble sum = head > 0 ? far_modes(side, 0, head, t, r, E0) : cdouble(0.0);
+  std::vector<double>& Z = zeta_[side];
+  if (Z.empty()) {
+    Z.resize(tail_neg_ + kTailTerms + 1);
+    lerch_zeta_table(tail_a_[side], -tail_neg_, kTailTerms, Z.data());
+  }
+  const std::array<LerchTail, 2>& tails = tail_point(f_, tail_floor_ + ds_, t);
+  return sum + lerch_tail_value(tails[side], Z.data(), -tail_neg_);
 }
 
 cdouble RowDifference::operator()(double t) const {
   if (f_.kappa == 0.0) return 0.0;
-  const double c = c_, n = n_;
-  const double sigma_max = std::max(f_.kappa * 1.5 + kTwoPi / f_.s2, kDecay / (std::abs(t) * c));
+  const double c = c_, n = n_, z = std::abs(t) * c;
+  const double sigma_max = std::max(f_.kappa * 1.5 + kTwoPi / f_.s2, kDecay / z);
   long lo, hi;
   mode_range(beta_, f_.s2, sigma_max, lo, hi);
-  // Modes with |sigma| <= 2 kappa directly; beyond, mode_difference's stable form with the
-  // factor E = e^{i sigma t n'' - |sigma| z} by recurrence in m (far_modes).
   const long m_up = m_far_[0], m_dn = m_far_[1];
-  cdouble sum(0.0);
-  for (long m = std::max(lo, m_dn + 1); m <= std::min(hi, m_up - 1); ++m) {
-    sum += mode_difference((beta_ + kTwoPi * m) / f_.s2, f_.kappa, t, c, n);
-  }
-  // Side 0: m = max(lo, m_up) .. hi; side 1: m = min(hi, m_dn) down to lo.
+  // Side 0: m = up0 .. hi (sigma > 2 kappa); side 1: m = dn0 down to lo (sigma < -2 kappa).
   const long up0 = std::max(lo, m_up), dn0 = std::min(hi, m_dn);
-  // The step e^{i ds t n'' - ds z} of side 0; side 1's is its conjugate (ds = 2 pi / s'').
-  const double ds = kTwoPi / f_.s2;
-  const cdouble r = std::exp(cdouble(-ds * std::abs(t) * c, ds * t * n));
-  if (hi >= up0) sum += far_modes(0, up0 - m_up, hi - up0 + 1, t, r);
-  if (dn0 >= lo) sum += far_modes(1, m_dn - dn0, dn0 - lo + 1, t, std::conj(r));
+  // E = e^{i sigma t n'' - |sigma| z} = e^{sigma v} (sigma > 0), conj(e^{|sigma| v})
+  // (sigma < 0), v = -z + i t n''; the step of side 0 r = e^{ds v}, side 1's its conjugate
+  // (ds = 2 pi / s''). Side 1's start from side 0's: |sigma_dn0| = K ds - sigma_up0, K = up0 -
+  // dn0, so e^{|sigma_dn0| v} = r^K / E_up (one complex exponential per point, not two).
+  const double ds = ds_, s_up = (beta_ + kTwoPi * up0) / f_.s2;
+  const cdouble v(-z, t * n), r = std::exp(ds * v), E_up = std::exp(s_up * v);
+  const cdouble E_dn = s_up * z < 300.0
+                           ? std::conj(power(r, up0 - dn0) * reciprocal(E_up))
+                           : std::conj(std::exp(-((beta_ + kTwoPi * dn0) / f_.s2) * v));
+  // The modes with |sigma| <= 2 kappa (m_dn < m < m_up), their e^{i sigma t n'' - |sigma| z}
+  // stepped from the chains' starts by 1/r (sigma > 0) and 1/conj(r) (sigma <= 0).
+  cdouble sum(0.0);
+  const long m_a = std::max(lo, m_dn + 1), m_b = std::min(hi, m_up - 1);
+  if (m_a <= m_b) {  // then up0 = m_up and dn0 = m_dn
+    const cdouble rinv = reciprocal(r);
+    cdouble L = E_up;
+    for (long m = m_up - 1; m >= m_a; --m) {
+      L *= rinv;
+      const double sigma = (beta_ + kTwoPi * m) / f_.s2;
+      if (sigma <= 0.0) break;
+      if (m <= m_b) sum += near_mode(sigma, f_.kappa, t, c, n, L);
+    }
+    L = E_dn;
+    for (long m = m_dn + 1; m <= m_b; ++m) {
+      L *= std::conj(rinv);
+      const double sigma = (beta_ + kTwoPi * m) / f_.s2;
+      if (sigma > 0.0) break;
+      if (m >= m_a) sum += near_mode(sigma, f_.kappa, t, c, n, L);
+    }
+  }
+  const long count0 = hi - up0 + 1, count1 = dn0 - lo + 1;
+  if (count0 > 0) {
+    sum += up0 == m_up && count0 > tail_i_[0] && closed_form_side(0, t)
+               ? closed_far(0, t, r, count0, E_up)
+               : far_modes(0, up0 - m_up, count0, t, r, E_up);
+  }
+  if (count1 > 0) {
+    sum += dn0 == m_dn && count1 > tail_i_[1] && closed_form_side(1, t)
+               ? closed_far(1, t, std::conj(r), count1, E_dn)
+               : far_modes(1, m_dn - dn0, count1, t, std::conj(r), E_dn);
+  }
   return -f_.B / (2.0 * f_.s2) * sum;
 }
 
@@ -303,17 +438,16 @@ void far_sum(const double* delta, const double* dN, const double* P, const doubl
 // 2 |sigma| sgn(sigma) n c do not depend on t (extend_far keeps them per phase), so the mode is
 // E [dN + em1 (P + i st Q)]; delta falls with |sigma|, so the modes with delta z >= 0.03
 // (std::expm1) come first and the rest go to far_sum.
-cdouble RowDifference::far_modes(int side, long first, long count, double t, cdouble r) const {
-  const long step = side == 0 ? 1 : -1, m0 = m_far_[side] + first * step;
+cdouble RowDifference::far_modes(int side, long first, long count, double t, cdouble r,
+                                 cdouble E0) const {
   extend_far(side, first + count);
   const double* delta = far_[side].delta.data() + first;
   const double* dN = far_[side].dN.data() + first;
   const double* P = far_[side].P.data() + first;
   const double* Q = far_[side].Q.data() + first;
-  const double c = c_, n = n_, z = std::abs(t) * c;
-  const double st = t > 0.0 ? 1.0 : -1.0, sg = step > 0 ? 1.0 : -1.0;
-  const double sigma0 = (beta_ + kTwoPi * m0) / f_.s2;
-  cdouble E = std::exp(cdouble(-sg * sigma0 * z, sigma0 * t * n));
+  const double z = std::abs(t) * c_;
+  const double st = t > 0.0 ? 1.0 : -1.0;
+  cdouble E = E0;
   double sr = 0.0, si = 0.0;
   long i = 0;
   for (; i < count && delta[i] * z >= 0.03; ++i) {

@@ -73,9 +73,10 @@ class RowDifference {
 
  private:
   // count far modes m_far_[side] + (first + i) step, step = +1 (side 0) or -1 (side 1).
-  // r = e^{i sigma-step t n'' - |sigma-step| z}, the ratio of consecutive modes on that side.
-  std::complex<double> far_modes(int side, long first, long count, double t,
-                                 std::complex<double> r) const;
+  // r = e^{i sigma-step t n'' - |sigma-step| z}, the ratio of consecutive modes on that side;
+  // E0 = e^{i sigma t n'' - |sigma| z} of the first.
+  std::complex<double> far_modes(int side, long first, long count, double t, std::complex<double> r,
+                                 std::complex<double> E0) const;
   // The t-independent part of the far modes (|sigma| > 2 kappa): delta = kappa^2 / (|sigma| +
   // Gamma), dN, P = dN + |sigma| (n''^2 - c''^2), Q = 2 |sigma| sgn(sigma) n'' c'' (far_modes), by
   // side and |m - m_far_[side]|, in separate arrays; extended on demand (every chord point of one
@@ -84,7 +85,18 @@ class RowDifference {
     std::vector<double> delta, dN, P, Q;
   };
   void extend_far(int side, long count) const;
+  // The closed-form tail (lerch_tail.hpp) of the far modes i >= tail_i_[side] (|sigma| >=
+  // tail_floor_) at the chord points near blade 0 (closed_form_side); zeta_ the Z_m(a) tables
+  // by side, m = -tail_neg_ .. kTailTerms, built on first use.
+  bool closed_form_side(int side, double t) const;
+  std::complex<double> closed_far(int side, double t, std::complex<double> r, long count,
+                                  std::complex<double> E0) const;
   SubsonicFrame f_;
+  double ds_ = 0.0, tail_floor_ = 0.0;
+  long tail_i_[2] = {0, 0};
+  double tail_a_[2] = {1.0, 1.0};
+  int tail_neg_ = 0;
+  mutable std::vector<double> zeta_[2];
   double beta_, c_, n_;  // beta', cos(xi''), sin(xi'')
   double resonance_ = 1.0;
   long m_far_[2] = {0, 0};  // the first far mode upward (side 0) and downward (side 1)
