@@ -228,9 +228,11 @@ TEST(SubsonicKernel, RowDifferenceEqualsDirectModeSum) {
   }
 }
 
-// The collocation pairs' and end points' series values through the kept Chebyshev bases
-// (add_pair_values, end_values) against PanelSeries::operator() (Clenshaw) at every point, on
-// the layouts of three frames.
+// The collocation pairs' and end points' values of the antiderivative of a piecewise
+// interpolant, through PanelIntegral (flat interpolation and integration) and chebyshev_sums at
+// the kept points (add_pair_values, end_values), against PanelSeries(values).integral()
+// evaluated by PanelSeries::operator() (Clenshaw) at every point, on the layouts of three
+// frames.
 TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
   for (double M : {0.3, 0.7, 0.9}) {
     const detail::SubsonicFrame f = detail::subsonic_frame(1.068, 55.6 * M_PI / 180.0, 0.8, M);
@@ -241,6 +243,8 @@ TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
       v[j] = cdouble(std::cos(3.0 * t[j]) / (1.5 + t[j]), std::sin(M * t[j] * t[j]));
     }
     const detail::PanelSeries rho = detail::PanelSeries(v, layout.nodes, 2.0).integral();
+    detail::PanelIntegral flat;
+    flat.assign(v.data(), layout.nodes, 2.0);
     for (int terms : {12, 31}) {
       const detail::CollocationGrid& grid = detail::collocation_grid(terms);
       Eigen::VectorXcd rho0(terms);
@@ -250,10 +254,10 @@ TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
       for (int j = 0; j < terms; ++j) {
         for (int i = 0; i < terms; ++i) ref(i, j) += 0.7 * (rho(grid.x(i) - grid.x(j)) - rho0(j));
       }
-      detail::add_pair_values(rho, layout, grid, rho0, 0.7, C);
+      detail::add_pair_values(flat, layout, grid, rho0, 0.7, C);
       EXPECT_LT((C - ref).cwiseAbs().maxCoeff(), 1e-13 * ref.cwiseAbs().maxCoeff()) << M;
       std::vector<cdouble> ends;
-      detail::end_values(rho, layout, grid, ends);
+      detail::end_values(flat, layout, grid, ends);
       ASSERT_EQ(ends.size(), static_cast<std::size_t>(terms + 1));
       double scale = 0.0, err = 0.0;
       for (int j = 0; j <= terms; ++j) {
@@ -262,6 +266,49 @@ TEST(SubsonicSystem, PairValuesEqualSeriesEvaluation) {
         err = std::max(err, std::abs(ends[j] - r));
       }
       EXPECT_LT(err, 1e-13 * scale) << M;
+    }
+  }
+}
+
+// chebyshev_sums (T_k's recurrence beside the sum, a block of points at a time) against
+// ChebSeries::operator() (Clenshaw), at points spread over [-1, 1] including both ends, for
+// short and long series.
+TEST(SubsonicSystem, ChebyshevSumsEqualClenshaw) {
+  for (int n : {1, 2, 3, 17, 64}) {
+    std::vector<cdouble> values(std::max(n, 2));
+    for (std::size_t j = 0; j < values.size(); ++j) {
+      values[j] = cdouble(std::cos(1.3 * j + 0.2), std::sin(0.7 * j * j - 1.0));
+    }
+    detail::ChebSeries series(values, 1.0);
+    std::vector<cdouble> c = series.coefficients();
+    c.resize(n);  // n = 1: the constant alone
+    std::vector<double> cr(n), ci(n);
+    for (int k = 0; k < n; ++k) cr[k] = c[k].real(), ci[k] = c[k].imag();
+    std::vector<double> u;
+    for (int q = 0; q <= 20; ++q) u.push_back(-1.0 + 0.1 * q);
+    while (u.size() % detail::kChebBlock != 0) u.push_back(0.37);
+    std::vector<double> sr(u.size()), si(u.size());
+    detail::chebyshev_sums(u.data(), static_cast<int>(u.size()), cr.data(), ci.data(), n, sr.data(),
+                           si.data());
+    double scale = 0.0;
+    for (const cdouble& x : c) scale += std::abs(x);
+    for (std::size_t q = 0; q < u.size(); ++q) {
+      cdouble ref = c[0];  // Clenshaw on the truncated coefficients
+      if (n > 1) {
+        cdouble b1(0.0), b2(0.0);
+        for (int k = n - 1; k >= 1; --k) {
+          const cdouble b0 = 2.0 * u[q] * b1 - b2 + c[k];
+          b2 = b1;
+          b1 = b0;
+        }
+        ref = u[q] * b1 - b2 + c[0];
+      }
+      EXPECT_LT(std::abs(cdouble(sr[q], si[q]) - ref), 1e-14 * scale) << n << " " << u[q];
+    }
+    if (n == static_cast<int>(values.size())) {  // the full series: operator() itself
+      for (std::size_t q = 0; q <= 20; ++q) {
+        EXPECT_LT(std::abs(cdouble(sr[q], si[q]) - series(u[q])), 1e-14 * scale) << n;
+      }
     }
   }
 }

@@ -9,13 +9,12 @@
 
 namespace bladerow::detail {
 
-BLADEROW_SIMD_CLONES
 Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& B) {
   const int n = static_cast<int>(A.rows()), m = static_cast<int>(B.cols());
   if (A.cols() != n || B.rows() != n) throw std::invalid_argument("solve_dense: shapes");
   const int cols = n + m;
   // [A | B], column j at offset j ld, ld = n rounded up to 4 doubles (the padding rows stay 0).
-  const int ld = (n + 3) & ~3;
+  const int ld = dense_split_ld(n);
   std::vector<double> re(static_cast<std::size_t>(ld) * cols, 0.0), im(re.size(), 0.0);
   for (int j = 0; j < cols; ++j) {
     for (int i = 0; i < n; ++i) {
@@ -24,8 +23,16 @@ Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& 
       im[static_cast<std::size_t>(j) * ld + i] = v.imag();
     }
   }
-  auto col_re = [&](int j) { return re.data() + static_cast<std::size_t>(j) * ld; };
-  auto col_im = [&](int j) { return im.data() + static_cast<std::size_t>(j) * ld; };
+  Eigen::MatrixXcd X;
+  solve_dense_split(n, m, re.data(), im.data(), X);
+  return X;
+}
+
+BLADEROW_SIMD_CLONES
+void solve_dense_split(int n, int m, double* re, double* im, Eigen::MatrixXcd& X) {
+  const int cols = n + m, ld = dense_split_ld(n);
+  auto col_re = [&](int j) { return re + static_cast<std::size_t>(j) * ld; };
+  auto col_im = [&](int j) { return im + static_cast<std::size_t>(j) * ld; };
   // The multipliers of the current step, 0 at and above the pivot row and in the padding: the
   // update below runs over whole 4-row blocks from the one holding row k + 1 (rows <= k get
   // c - 0 f = c, exactly), so its loops have no remainder. L itself is not kept (the right-hand
@@ -91,7 +98,7 @@ Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& 
   }
   // Back substitution, column by column of the eliminated B: x_k = b_k / u_kk, then
   // b_i -= u_ik x_k for i < k (column k of U, contiguous).
-  Eigen::MatrixXcd X(n, m);
+  X.resize(n, m);
   for (int c = 0; c < m; ++c) {
     double* __restrict br = col_re(n + c);
     double* __restrict bi = col_im(n + c);
@@ -109,7 +116,6 @@ Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& 
     }
     for (int i = 0; i < n; ++i) X(i, c) = std::complex<double>(br[i], bi[i]);
   }
-  return X;
 }
 
 }  // namespace bladerow::detail

@@ -13,4 +13,14 @@ namespace bladerow::detail {
 /// zero (A singular).
 Eigen::MatrixXcd solve_dense(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& B);
 
+/// The leading dimension of solve_dense_split's storage for n unknowns: n rounded up to 4.
+inline int dense_split_ld(int n) {
+  return (n + 3) & ~3;
+}
+
+/// The same elimination on [A | B] given in split storage: re, im column-major, column j at
+/// j * dense_split_ld(n), n + m columns, the padding rows 0 (both arrays are overwritten).
+/// X (n x m) as solve_dense; throws std::runtime_error if a pivot is exactly zero.
+void solve_dense_split(int n, int m, double* re, double* im, Eigen::MatrixXcd& X);
+
 }  // namespace bladerow::detail

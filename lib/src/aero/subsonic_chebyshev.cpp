@@ -148,81 +148,175 @@ PanelSeries PanelSeries::integral() const {
   return out;
 }
 
-namespace {
+#if defined(__GNUC__)
+// Four doubles as one value (GCC/Clang vector extension: one AVX register in the FMA clone, two
+// SSE2 registers in the baseline one); kChebBlock = 3 of them: enough independent recurrences
+// to hide the FMA latency, few enough that the state (T_{k-1}, T_k, 2u and the two sums per
+// lane) stays in registers (measured: 2 or 4 per block are 1.3-1.6x slower).
+typedef double Lanes4 __attribute__((vector_size(32)));
+constexpr int kLanes = kChebBlock / 4;
+static_assert(kChebBlock % 4 == 0, "whole Lanes4 per block");
 
-// v = T c for a real column-major T (rows x n) and complex c (re, im apart), one pass over T
-// for both parts (T is the larger operand: a row's pair bases are ~0.5 MB).
 BLADEROW_SIMD_CLONES
-void panel_values(const double* T, int rows, int n, const double* cr, const double* ci,
-                  double* __restrict vr, double* __restrict vi) {
-  for (int q = 0; q < rows; ++q) vr[q] = 0.0, vi[q] = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double* col = T + static_cast<std::size_t>(k) * rows;
-    const double a = cr[k], b = ci[k];
-    for (int q = 0; q < rows; ++q) {
-      vr[q] += col[q] * a;
-      vi[q] += col[q] * b;
+void chebyshev_sums(const double* u, int count, const double* cr, const double* ci, int n,
+                    double* sr, double* si) {
+  for (int q0 = 0; q0 < count; q0 += kChebBlock) {
+    // T_0 = 1, T_1 = u, T_{k+1} = 2 u T_k - T_{k-1}; s += c_k T_k as T_k is formed.
+    Lanes4 x[kLanes], u2[kLanes], tm[kLanes], tk[kLanes], vr[kLanes], vi[kLanes];
+    for (int v = 0; v < kLanes; ++v) {
+      __builtin_memcpy(&x[v], u + q0 + 4 * v, sizeof(Lanes4));
+      u2[v] = 2.0 * x[v];
+      tm[v] = x[v] - x[v] + 1.0;
+      tk[v] = x[v];
+      vr[v] = tm[v] * cr[0];
+      vi[v] = tm[v] * ci[0];
+      if (n > 1) vr[v] += x[v] * cr[1], vi[v] += x[v] * ci[1];
+    }
+    for (int k = 2; k < n; ++k) {
+      const double a = cr[k], c = ci[k];
+      for (int v = 0; v < kLanes; ++v) {
+        const Lanes4 tn = u2[v] * tk[v] - tm[v];
+        tm[v] = tk[v];
+        tk[v] = tn;
+        vr[v] += tn * a;
+        vi[v] += tn * c;
+      }
+    }
+    for (int v = 0; v < kLanes; ++v) {
+      __builtin_memcpy(sr + q0 + 4 * v, &vr[v], sizeof(Lanes4));
+      __builtin_memcpy(si + q0 + 4 * v, &vi[v], sizeof(Lanes4));
     }
   }
+}
+#else
+void chebyshev_sums(const double* u, int count, const double* cr, const double* ci, int n,
+                    double* sr, double* si) {
+  for (int q = 0; q < count; ++q) {
+    const double x = u[q];
+    double tm = 1.0, tk = x, vr = cr[0], vi = ci[0];
+    if (n > 1) vr += x * cr[1], vi += x * ci[1];
+    for (int k = 2; k < n; ++k) {
+      const double tn = 2.0 * x * tk - tm;
+      tm = tk, tk = tn;
+      vr += tn * cr[k], vi += tn * ci[k];
+    }
+    sr[q] = vr, si[q] = vi;
+  }
+}
+#endif
+
+namespace {
+
+// The antiderivative's coefficients c~ = Q f of the interpolant of n values on [-1, 1]
+// (ChebSeries(values, 1).integral(-1)): Q = (the constant that makes it vanish at u = -1, from
+// T_k(-1) = (-1)^k) x (term-by-term integration: int T_0 = T_1, int T_1 = T_2/4,
+// int T_k = T_{k+1}/(2(k+1)) - T_{k-1}/(2(k-1))) x D. Column-major (n + 1) x n, per thread and
+// n (a layout's few panel sizes).
+const std::vector<double>& integral_matrix(int n) {
+  thread_local std::map<int, std::vector<double>> cache;
+  auto it = cache.find(n);
+  if (it != cache.end()) return it->second;
+  if (cache.size() >= 64) cache.clear();  // bounded memory
+  const std::vector<double>& D = interpolation_matrix(n);
+  std::vector<double> Q(static_cast<std::size_t>(n + 1) * n, 0.0);
+  for (int j = 0; j < n; ++j) {
+    const double* c = D.data() + static_cast<std::size_t>(j) * n;
+    double* q = Q.data() + static_cast<std::size_t>(j) * (n + 1);
+    q[1] += c[0];
+    if (n > 1) q[2] += c[1] / 4.0;
+    for (int k = 2; k < n; ++k) {
+      q[k + 1] += c[k] / (2.0 * (k + 1));
+      q[k - 1] -= c[k] / (2.0 * (k - 1));
+    }
+    double left = 0.0;
+    for (int k = 0; k <= n; ++k) left += (k % 2 == 0 ? 1.0 : -1.0) * q[k];
+    q[0] -= left;
+  }
+  return cache.emplace(n, std::move(Q)).first->second;
+}
+
+// c = h Q f for a real column-major Q (rows x n) and complex f: independent lanes over rows.
+BLADEROW_SIMD_CLONES
+void apply_real(const double* Q, int rows, int n, const cdouble* f, double h, double* __restrict cr,
+                double* __restrict ci) {
+  for (int k = 0; k < rows; ++k) cr[k] = 0.0, ci[k] = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double* col = Q + static_cast<std::size_t>(j) * rows;
+    const double vr = f[j].real(), vi = f[j].imag();
+    for (int k = 0; k < rows; ++k) cr[k] += col[k] * vr, ci[k] += col[k] * vi;
+  }
+  for (int k = 0; k < rows; ++k) cr[k] *= h, ci[k] *= h;
 }
 
 }  // namespace
 
-PanelBasis::PanelBasis(const std::vector<int>& counts, double L, const std::vector<double>& points)
-    : points_(points.size()) {
+void PanelIntegral::assign(const cdouble* values, const std::vector<int>& counts, double L) {
   const int P = static_cast<int>(counts.size());
-  if (P < 1 || P % 2 == 0) throw std::invalid_argument("PanelBasis: odd panels");
+  const double h = L / P;
+  start.resize(P);
+  offset.resize(P);
+  int total = 0;
+  for (int p = 0; p < P; ++p) start[p] = total, total += counts[p] + 1;
+  re.resize(total);
+  im.resize(total);
+  cdouble carry(0.0);
+  const cdouble* f = values;
+  for (int p = 0; p < P; ++p) {
+    // Panel p's antiderivative in u = (t - centre) / h, vanishing at u = -1; its value at u = 1
+    // (T_k(1) = 1) carries into the next panel's offset.
+    const int n = counts[p];
+    double* cr = re.data() + start[p];
+    double* ci = im.data() + start[p];
+    apply_real(integral_matrix(n).data(), n + 1, n, f, h, cr, ci);
+    double rr = 0.0, ri = 0.0;
+    for (int k = 0; k <= n; ++k) rr += cr[k], ri += ci[k];
+    offset[p] = carry;
+    carry += cdouble(rr, ri);
+    f += n;
+  }
+}
+
+PanelPoints::PanelPoints(const std::vector<int>& counts, double L,
+                         const std::vector<double>& points)
+    : counts_(counts), points_(points.size()) {
+  const int P = static_cast<int>(counts.size());
+  if (P < 1 || P % 2 == 0) throw std::invalid_argument("PanelPoints: odd panels");
   const double h = L / static_cast<double>(P);  // as PanelSeries
-  index_.assign(P, {});
+  std::vector<std::vector<int>> index(P);
   std::vector<std::vector<double>> u(P);
   for (std::size_t q = 0; q < points.size(); ++q) {
     const double t = points[q];
     const int p = std::clamp(static_cast<int>(std::floor((t + L) / (2.0 * h))), 0, P - 1);
-    index_[p].push_back(static_cast<int>(q));
+    index[p].push_back(static_cast<int>(q));
     u[p].push_back((t + L - h * (2 * p + 1)) / h);
   }
-  rows_.assign(P, 0);
-  T_.assign(P, {});
+  begin_.assign(P + 1, 0);
   for (int p = 0; p < P; ++p) {
-    const int n = counts[p] + 1, rows = static_cast<int>(u[p].size());
-    rows_[p] = rows;
-    std::vector<double>& T = T_[p];
-    T.assign(static_cast<std::size_t>(rows) * n, 0.0);
-    for (int q = 0; q < rows; ++q) {
-      double tm = 1.0, tk = u[p][q];
-      T[q] = 1.0;
-      if (n > 1) T[static_cast<std::size_t>(rows) + q] = tk;
-      for (int k = 2; k < n; ++k) {
-        const double tn = 2.0 * u[p][q] * tk - tm;
-        tm = tk;
-        tk = tn;
-        T[static_cast<std::size_t>(k) * rows + q] = tn;
-      }
-    }
+    while (u[p].size() % kChebBlock != 0) u[p].push_back(0.0), index[p].push_back(-1);
+    begin_[p + 1] = begin_[p] + static_cast<int>(u[p].size());
+    u_.insert(u_.end(), u[p].begin(), u[p].end());
+    index_.insert(index_.end(), index[p].begin(), index[p].end());
   }
 }
 
-void PanelBasis::values(const PanelSeries& rho, std::vector<cdouble>& out) const {
-  if (rho.panels() != static_cast<int>(T_.size())) {
-    throw std::logic_error("PanelBasis: series of another layout");
+void PanelPoints::values(const PanelIntegral& rho, cdouble* out) const {
+  const int P = static_cast<int>(counts_.size());
+  if (static_cast<int>(rho.start.size()) != P ||
+      rho.re.size() != static_cast<std::size_t>(rho.start[P - 1] + counts_[P - 1] + 1)) {
+    throw std::logic_error("PanelPoints: series of another layout");
   }
-  out.resize(points_);
-  std::vector<double> cr, ci, vr, vi;
-  for (int p = 0; p < rho.panels(); ++p) {
-    const std::vector<cdouble>& c = rho.series(p).coefficients();
-    const int rows = rows_[p], n = static_cast<int>(c.size());
-    if (static_cast<std::size_t>(rows) * n != T_[p].size()) {
-      throw std::logic_error("PanelBasis: series length");
+  thread_local std::vector<double> sr, si;
+  sr.resize(u_.size());
+  si.resize(u_.size());
+  for (int p = 0; p < P; ++p) {
+    const int b = begin_[p], rows = begin_[p + 1] - b;
+    if (rows == 0) continue;
+    chebyshev_sums(u_.data() + b, rows, rho.re.data() + rho.start[p], rho.im.data() + rho.start[p],
+                   counts_[p] + 1, sr.data() + b, si.data() + b);
+    const cdouble off = rho.offset[p];
+    for (int q = b; q < b + rows; ++q) {
+      if (index_[q] >= 0) out[index_[q]] = cdouble(sr[q], si[q]) + off;
     }
-    cr.resize(n);
-    ci.resize(n);
-    for (int k = 0; k < n; ++k) cr[k] = c[k].real(), ci[k] = c[k].imag();
-    vr.resize(rows);
-    vi.resize(rows);
-    panel_values(T_[p].data(), rows, n, cr.data(), ci.data(), vr.data(), vi.data());
-    const cdouble off = rho.offset(p);
-    const std::vector<int>& idx = index_[p];
-    for (int q = 0; q < rows; ++q) out[idx[q]] = cdouble(vr[q], vi[q]) + off;
   }
 }
 

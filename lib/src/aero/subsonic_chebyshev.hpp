@@ -69,23 +69,41 @@ class PanelSeries {
   double L_ = 1.0, h_ = 1.0;
 };
 
-/// A PanelSeries' values at a fixed list of points as products with kept Chebyshev values:
-/// rho(t) = sum_k c_pk T_k(u) + offset_p on the panel p of t (PanelSeries::panel_of, u = its
-/// local coordinate over h), so per panel a real matrix (its points x terms) times the series'
-/// coefficients instead of a Clenshaw recurrence per point and series (the same sum to
-/// rounding). For the integrals (PanelSeries::integral) of series on `counts`: counts[p] + 1
-/// terms on panel p.
-class PanelBasis {
+/// s_q = sum_{k<n} (cr_k + i ci_k) T_k(u_q) for q < count (count a multiple of kChebBlock), by
+/// T_k's three-term recurrence run alongside the sum, kChebBlock points at a time (vectorised
+/// across the points, nothing kept per point): the sum of a kept T_k(u_q) table, or of
+/// Clenshaw's recurrence, to rounding. n >= 1.
+constexpr int kChebBlock = 12;
+void chebyshev_sums(const double* u, int count, const double* cr, const double* ci, int n,
+                    double* sr, double* si);
+
+/// PanelSeries(values, counts, L).integral() in flat arrays (no allocation once sized): the
+/// continuous antiderivative, vanishing at -L, of the piecewise interpolant of values at
+/// PanelSeries::nodes(counts, L). Panel p: counts[p] + 1 coefficients (split re, im) from
+/// start[p], in its local coordinate over h = L / panels, plus offset[p].
+struct PanelIntegral {
+  std::vector<int> start;
+  std::vector<double> re, im;
+  std::vector<std::complex<double>> offset;
+  void assign(const std::complex<double>* values, const std::vector<int>& counts, double L);
+};
+
+/// A fixed list of points grouped by the panel of a layout (counts, L) that PanelSeries::panel_of
+/// gives them, in the panel's local coordinate u = (t - centre) / h (padded per panel to
+/// kChebBlock): values() = the PanelIntegral at the points by chebyshev_sums, in their order.
+class PanelPoints {
  public:
-  PanelBasis() = default;
-  PanelBasis(const std::vector<int>& counts, double L, const std::vector<double>& points);
-  /// rho at the points, in their order (std::logic_error for a series of another layout).
-  void values(const PanelSeries& rho, std::vector<std::complex<double>>& out) const;
+  PanelPoints() = default;
+  PanelPoints(const std::vector<int>& counts, double L, const std::vector<double>& points);
+  /// std::logic_error for a PanelIntegral of another layout.
+  void values(const PanelIntegral& rho, std::complex<double>* out) const;
+  std::size_t size() const { return points_; }
 
  private:
-  std::vector<int> rows_;                // points per panel
-  std::vector<std::vector<double>> T_;   // panel p: column-major rows_[p] x (counts[p] + 1)
-  std::vector<std::vector<int>> index_;  // panel p: the points' positions in the list
+  std::vector<int> counts_;
+  std::vector<int> begin_;  // panel p's points at begin_[p] .. begin_[p + 1] (padded)
+  std::vector<double> u_;   // local coordinates (padding 0)
+  std::vector<int> index_;  // position in the list, -1 for padding
   std::size_t points_ = 0;
 };
 

@@ -13,6 +13,7 @@
 #include "aero/gauss_legendre.hpp"
 #include "aero/isolated_upstream.hpp"
 #include "aero/row_kernel.hpp"
+#include "aero/simd_clones.hpp"
 
 namespace bladerow::detail {
 
@@ -56,6 +57,41 @@ Eigen::MatrixXcd right_hand_sides(const SubsonicFrame& f, const CollocationGrid&
   return rhs;
 }
 
+// One ChebSeries on [-L, L] at fixed points (u = t / L, padded to kChebBlock) by chebyshev_sums.
+struct ChebPoints {
+  std::vector<double> u;
+  std::size_t count = 0;
+  void values(const ChebSeries& c, std::vector<cdouble>& out) const {
+    thread_local std::vector<double> cr, ci, sr, si;
+    const std::vector<cdouble>& co = c.coefficients();
+    const int n = c.size();
+    cr.resize(n);
+    ci.resize(n);
+    for (int k = 0; k < n; ++k) cr[k] = co[k].real(), ci[k] = co[k].imag();
+    sr.resize(u.size());
+    si.resize(u.size());
+    chebyshev_sums(u.data(), static_cast<int>(u.size()), cr.data(), ci.data(), n, sr.data(),
+                   si.data());
+    out.resize(count);
+    for (std::size_t q = 0; q < count; ++q) out[q] = cdouble(sr[q], si[q]);
+  }
+};
+
+// Per thread and grid: x_i - x_j for i >= j (j outer) over L = 2.
+const ChebPoints& lower_pairs(const CollocationGrid& grid) {
+  thread_local int M = 0;
+  thread_local ChebPoints p;
+  if (M == grid.M) return p;
+  p.u.clear();
+  for (int j = 0; j < grid.M; ++j) {
+    for (int i = j; i < grid.M; ++i) p.u.push_back((grid.x(i) - grid.x(j)) / 2.0);
+  }
+  p.count = p.u.size();
+  while (p.u.size() % kChebBlock != 0) p.u.push_back(0.0);
+  M = grid.M;
+  return p;
+}
+
 // Blade 0's own part of the correction, independent of beta: per thread, the last (k, M, grid).
 //   C_iso(i, j) = (pi/M) B [Sm(x_i - x_j) - Sm(T_j)] + B [W_ij A(x_i - x_j) - W_0j A(T_j)],
 //   v_iso(j)    = (pi/M) e^{i khat x_j} [-Calli(T_j) + Giso(T_j)] + W_0j e^{i khat x_j} Atil(T_j),
@@ -87,13 +123,17 @@ const IsolatedMatrices& isolated_matrices(const SubsonicFrame& f, const Isolated
   }
   m.C.resize(M, M);
   // Sm and A are odd (integrals from 0 of even functions, interpolated on nodes symmetric about
-  // 0): each pair (i, j), i > j, serves (j, i) with the signs flipped (equal to rounding).
+  // 0): each pair (i, j), i > j, serves (j, i) with the signs flipped (equal to rounding). Both
+  // series at the pairs i >= j in one pass each (chebyshev_sums).
+  const ChebPoints& pts = lower_pairs(grid);
+  thread_local std::vector<cdouble> sm, a;
+  pts.values(iso.Sm, sm);
+  pts.values(iso.A, a);
+  std::size_t at = 0;
   for (int j = 0; j < M; ++j) {
-    for (int i = j; i < M; ++i) {
-      const double d = grid.x(i) - grid.x(j);
-      const cdouble sm = iso.Sm(d), a = iso.A(d);
-      m.C(i, j) = w * B * sm + B * W(i, j) * a - c0(j);
-      if (i != j) m.C(j, i) = -w * B * sm - B * W(j, i) * a - c0(i);
+    for (int i = j; i < M; ++i, ++at) {
+      m.C(i, j) = w * B * sm[at] + B * W(i, j) * a[at] - c0(j);
+      if (i != j) m.C(j, i) = -w * B * sm[at] - B * W(j, i) * a[at] - c0(i);
     }
   }
   m.k = f.k;
@@ -133,79 +173,102 @@ const KernelNodes& kernel_nodes(const SubsonicFrame& f) {
   return m;
 }
 
-// A kept PanelBasis (subsonic_chebyshev.hpp) of a layout at the points of a grid.
-struct GridBasis {
+// The kept points of a layout on a grid, per thread for the last (layout, grid):
+//   pairs: x_i - x_j for i + j <= M - 1 (j outer); the pair (M-1-j, M-1-i) has the same
+//          difference to rounding (x_{M-1-i} = -x_i), so these M (M + 1) / 2 values fill C;
+//   ends:  T_j = -1 - x_j (position j), then -2 (position M).
+struct GridPoints {
   int M = 0;
   std::vector<int> counts;
-  PanelBasis basis;
+  PanelPoints pairs, ends;
 };
 
-// Per thread, the last (layout, grid): the pairs x_i - x_j (position i + M j) and the points
-// T_j = -1 - x_j (position j) followed by -2 (position M).
-const PanelBasis& pair_basis(const PanelLayout& layout, const CollocationGrid& grid) {
-  thread_local GridBasis b;
-  if (b.M == grid.M && b.counts == layout.nodes) return b.basis;
+const GridPoints& grid_points(const PanelLayout& layout, const CollocationGrid& grid) {
+  thread_local GridPoints g;
+  if (g.M == grid.M && g.counts == layout.nodes) return g;
   const int M = grid.M;
-  std::vector<double> t(static_cast<std::size_t>(M) * M);
+  std::vector<double> t;
   for (int j = 0; j < M; ++j) {
-    for (int i = 0; i < M; ++i) t[i + static_cast<std::size_t>(M) * j] = grid.x(i) - grid.x(j);
+    for (int i = 0; i + j <= M - 1; ++i) t.push_back(grid.x(i) - grid.x(j));
   }
-  b.basis = PanelBasis(layout.nodes, 2.0, t);
-  b.M = M;
-  b.counts = layout.nodes;
-  return b.basis;
+  g.pairs = PanelPoints(layout.nodes, 2.0, t);
+  t.assign(M + 1, -2.0);
+  for (int j = 0; j < M; ++j) t[j] = -1.0 - grid.x(j);
+  g.ends = PanelPoints(layout.nodes, 2.0, t);
+  g.M = M;
+  g.counts = layout.nodes;
+  return g;
 }
 
-const PanelBasis& end_basis(const PanelLayout& layout, const CollocationGrid& grid) {
-  thread_local GridBasis b;
-  if (b.M == grid.M && b.counts == layout.nodes) return b.basis;
-  std::vector<double> t(grid.M + 1);
-  for (int j = 0; j < grid.M; ++j) t[j] = -1.0 - grid.x(j);
-  t[grid.M] = -2.0;
-  b.basis = PanelBasis(layout.nodes, 2.0, t);
-  b.M = grid.M;
-  b.counts = layout.nodes;
-  return b.basis;
+// P(i + M j) = rho(x_i - x_j) from the kept pairs.
+void pair_values(const PanelIntegral& rho, const PanelLayout& layout, const CollocationGrid& grid,
+                 std::vector<cdouble>& P) {
+  const GridPoints& g = grid_points(layout, grid);
+  thread_local std::vector<cdouble> half;
+  half.resize(g.pairs.size());
+  g.pairs.values(rho, half.data());
+  const int M = grid.M;
+  P.resize(static_cast<std::size_t>(M) * M);
+  std::size_t at = 0;
+  for (int j = 0; j < M; ++j) {
+    for (int i = 0; i + j <= M - 1; ++i, ++at) {
+      P[i + static_cast<std::size_t>(M) * j] = half[at];
+      P[(M - 1 - j) + static_cast<std::size_t>(M) * (M - 1 - i)] = half[at];
+    }
+  }
 }
 
 }  // namespace
 
-// C(i, j) += w (rho(x_i - x_j) - rho0(j)) through pair_basis.
-void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
-                     const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C) {
-  thread_local std::vector<cdouble> v;
-  pair_basis(layout, grid).values(rho, v);
+void add_pair_values(const PanelIntegral& rho, const PanelLayout& layout,
+                     const CollocationGrid& grid, const Eigen::VectorXcd& rho0, double w,
+                     Eigen::MatrixXcd& C) {
+  std::vector<cdouble> P;
+  pair_values(rho, layout, grid, P);
   const int M = grid.M;
   for (int j = 0; j < M; ++j) {
-    for (int i = 0; i < M; ++i) C(i, j) += w * (v[i + static_cast<std::size_t>(M) * j] - rho0(j));
+    for (int i = 0; i < M; ++i) C(i, j) += w * (P[i + static_cast<std::size_t>(M) * j] - rho0(j));
   }
 }
 
-void end_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+void end_values(const PanelIntegral& rho, const PanelLayout& layout, const CollocationGrid& grid,
                 std::vector<std::complex<double>>& out) {
-  end_basis(layout, grid).values(rho, out);
+  const GridPoints& g = grid_points(layout, grid);
+  out.resize(g.ends.size());
+  g.ends.values(rho, out.data());
 }
 
 namespace {
 
-// The Helmholtz - Laplace correction (R + e^{i khat} 1 v^T) / B of the system matrix.
-Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& iso,
-                            double beta_transformed, const CollocationGrid& grid) {
+// The Helmholtz - Laplace correction (R + e^{i khat} 1 v^T) / B of the system matrix, as
+// C(i, j) = im.C(i, j) + w (P(i + M j) - rho0(j)) (P the other blades' pair values) plus
+// ev(j) = e^{i khat} v(j), all over B (`assemble` adds it).
+struct Correction {
+  std::vector<cdouble> P;
+  Eigen::VectorXcd rho0, ev;
+  const Eigen::MatrixXcd* iso = nullptr;
+};
+
+void correction(const SubsonicFrame& f, const IsolatedDifference& iso, double beta_transformed,
+                const CollocationGrid& grid, Correction& out) {
   const int M = grid.M;
-  const double B = f.B, w = M_PI / M, L = 2.0;
+  const double w = M_PI / M, L = 2.0;
   const RowDifference row(f, beta_transformed);
   // The other blades' kernel r_oth = r_row - B (a ln|t| + e) on [-2, 2], its antiderivative,
   // and the antiderivative of e^{i khat t} r_oth, as piecewise series (other_blades_layout).
   const KernelNodes& kn = kernel_nodes(f);
   const int n = static_cast<int>(kn.t.size());
-  std::vector<cdouble> vals(n), gvals(n);
+  thread_local std::vector<cdouble> vals, gvals;
+  vals.resize(n);
+  gvals.resize(n);
   for (int j = 0; j < n; ++j) {
     vals[j] = row(kn.t[j]) - kn.iso[j];
     gvals[j] = kn.phase[j] * vals[j];
   }
-  const PanelSeries rho_oth = PanelSeries(vals, kn.layout.nodes, L).integral();
-  const PanelSeries G_oth = PanelSeries(gvals, kn.layout.nodes, L).integral();
-  std::vector<cdouble> rho_end, G_end;  // at T_j = -1 - x_j, then at -2
+  thread_local PanelIntegral rho_oth, G_oth;
+  rho_oth.assign(vals.data(), kn.layout.nodes, L);
+  G_oth.assign(gvals.data(), kn.layout.nodes, L);
+  thread_local std::vector<cdouble> rho_end, G_end;  // at T_j = -1 - x_j, then at -2
   end_values(rho_oth, kn.layout, grid, rho_end);
   end_values(G_oth, kn.layout, grid, G_end);
   const cdouble psi2 = row.upstream_tail();
@@ -213,23 +276,25 @@ Eigen::MatrixXcd correction(const SubsonicFrame& f, const IsolatedDifference& is
       psi2 - iso.Atil(-2.0) * std::log(2.0) + iso.Calli(-2.0) - iso.Giso(-2.0) - G_end[M];
 
   const IsolatedMatrices& im = isolated_matrices(f, iso, grid);
-  Eigen::VectorXcd rho0(M), v(M);
+  const cdouble e = std::exp(cdouble(0.0, f.khat));
+  out.rho0.resize(M);
+  out.ev.resize(M);
   for (int j = 0; j < M; ++j) {
-    rho0(j) = rho_end[j];
-    v(j) = im.v(j) + w * im.khat_phase(j) * (psi_const + G_end[j]);
+    out.rho0(j) = rho_end[j];
+    out.ev(j) = e * (im.v(j) + w * im.khat_phase(j) * (psi_const + G_end[j]));
   }
-  Eigen::MatrixXcd C = im.C;
-  add_pair_values(rho_oth, kn.layout, grid, rho0, w, C);
-  C.rowwise() += (std::exp(cdouble(0.0, f.khat)) * v).transpose();
-  return C / B;
+  pair_values(rho_oth, kn.layout, grid, out.P);
+  out.iso = &im.C;
 }
 
 }  // namespace
 
-// S'' = steady_row_operator(grid, kernel) with the kernel block from RowKernelPairs (the
-// pairs depend on the transformed lattice and the grid only, i.e. on (geometry, M), not on k
-// or beta: per thread, the last one), as Whitehead's fast path (cascade_phase.cpp) does.
-Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& kernel) {
+namespace {
+
+// The kernel block K of S'' = isolated_steady + (pi/M) K from RowKernelPairs (the pairs depend
+// on the transformed lattice and the grid only, i.e. on (geometry, M), not on k or beta: per
+// thread, the last one), as Whitehead's fast path (cascade_phase.cpp) does.
+void steady_kernel(const CollocationGrid& grid, const RowKernel& kernel, Eigen::MatrixXcd& K) {
   thread_local double gap = -1.0, stagger = 0.0;
   thread_local int M = 0;
   thread_local std::unique_ptr<RowKernelPairs> pairs;
@@ -240,129 +305,15 @@ Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& k
     M = grid.M;
   }
   const PhasePoints points(kernel, grid.x.data(), grid.M);
-  Eigen::MatrixXcd K;
   pairs->evaluate(kernel, points, points, K);
-  return grid.isolated_steady.cast<cdouble>() + (M_PI / grid.M) * K;
-}
-
-namespace {
-
-// What upstream_functional (cascade_pressure.cpp) computes that does not depend on beta, for
-// one (khat, lattice, grid): the isolated weights minus the isolated tail, the near rule
-// (composite 16-point Gauss-Legendre on [X, -1]) with its weights e^{i khat x} w, the near
-// kernel pairs, and per source the far series' steps e^{2 pi i D/d}, e^{-2 pi i D/conj d}.
-struct UpstreamTerms {
-  double khat = -1.0, gap = -1.0, stagger = 0.0;
-  int M = 0;
-  double X = 0.0;
-  std::vector<double> xs;
-  Eigen::VectorXcd ws, point;
-  std::vector<cdouble> rl, rm;
-  std::vector<double> decay;  // |rl|
-  std::unique_ptr<RowKernelPairs> pairs;
-};
-
-const UpstreamTerms& upstream_terms(const CollocationGrid& grid, const RowKernel& kernel,
-                                    double k) {
-  thread_local UpstreamTerms u;
-  if (u.pairs && u.khat == k && u.gap == kernel.gap() && u.stagger == kernel.stagger() &&
-      u.M == grid.M) {
-    return u;
-  }
-  const int M = grid.M;
-  const std::vector<cdouble> Ug = isolated_upstream_functional(k, M);
-  Eigen::VectorXcd ug(M);
-  for (int l = 0; l < M; ++l) ug(l) = Ug[l];
-  u.point = grid.transposed_lu.solve(ug);
-  // The near region as upstream_functional chooses it.
-  const double s = kernel.gap(), c = std::cos(kernel.stagger());
-  const double L = std::min(s / c, std::max(4.0, 3.0 * std::sqrt(s / (k * c))));
-  u.X = -1.0 - L;
-  const double panel = std::min({s * c, 6.0 / k, 2.0});
-  const int panels = static_cast<int>(std::ceil(L / panel));
-  const double h = L / panels;
-  const QuadratureRule& gl = gauss_legendre(16);
-  u.xs.resize(panels * 16);
-  u.ws.resize(panels * 16);
-  for (int p = 0; p < panels; ++p) {
-    for (int i = 0; i < 16; ++i) {
-      const double x = u.X + h * (p + 0.5 * (gl.nodes[i] + 1.0));
-      u.xs[16 * p + i] = x;
-      u.ws(16 * p + i) = 0.5 * h * gl.weights[i] * std::exp(cdouble(0.0, k * x));
-    }
-  }
-  u.pairs = std::make_unique<RowKernelPairs>(kernel, u.xs.data(), static_cast<int>(u.xs.size()),
-                                             grid.x.data(), M);
-  const cdouble d = kernel.offset(), step_l = 2.0 * M_PI * cdouble(0.0, 1.0) / d;
-  const cdouble step_m = -2.0 * M_PI * cdouble(0.0, 1.0) / std::conj(d);
-  u.rl.resize(M);
-  u.rm.resize(M);
-  u.decay.resize(M);
-  const double w = M_PI / M;
-  for (int q = 0; q < M; ++q) {
-    const double D = u.X - grid.x(q);
-    u.rl[q] = std::exp(step_l * D);
-    u.rm[q] = std::exp(step_m * D);
-    u.decay[q] = std::abs(u.rl[q]);
-    const double xq = grid.x(q);
-    u.point(q) -=
-        w * std::exp(cdouble(0.0, k * xq)) * exp_integral_e1_imag(k * (xq - u.X)) / (2.0 * M_PI);
-  }
-  u.khat = k;
-  u.gap = kernel.gap();
-  u.stagger = kernel.stagger();
-  u.M = M;
-  return u;
-}
-
-// 1/z by conj(z)/|z|^2 (z finite and nonzero: the far series' denominators).
-cdouble reciprocal(cdouble z) {
-  return std::conj(z) / std::norm(z);
 }
 
 }  // namespace
 
-Eigen::VectorXcd subsonic_upstream(const CollocationGrid& grid, const RowKernel& kernel, double k) {
-  const UpstreamTerms& u = upstream_terms(grid, kernel, k);
-  const int M = grid.M;
-  const int n = static_cast<int>(u.xs.size());
-  Eigen::MatrixXcd Kn;
-  u.pairs->evaluate(kernel, PhasePoints(kernel, u.xs.data(), n),
-                    PhasePoints(kernel, grid.x.data(), M), Kn);
-  Eigen::VectorXcd out = Kn.transpose() * u.ws;
-  // The far series of RowKernel::far_upstream_block, the denominators (ik + lambda_m) d =
-  // i (k d + beta + 2 pi m) and (ik + mu_m) conj d = i (k conj d + beta - 2 pi m) per m for
-  // all sources (their reciprocals kept as m grows).
-  const cdouble I(0.0, 1.0), ik(0.0, k), d = kernel.offset(), dbar = std::conj(d);
-  const double beta = kernel.beta();
-  const cdouble lam0 = I * beta / d, mu0 = I * beta / dbar;
-  std::vector<cdouble> inv_l{reciprocal((ik + lam0) * d)}, inv_m{cdouble(0.0)};
-  auto extend = [&](int m) {
-    while (static_cast<int>(inv_l.size()) <= m) {
-      const double mm = static_cast<double>(inv_l.size());
-      inv_l.push_back(reciprocal(I * (k * d + beta + 2.0 * M_PI * mm)));
-      inv_m.push_back(reciprocal(I * (k * dbar + beta - 2.0 * M_PI * mm)));
-    }
-  };
-  const cdouble far_factor = 0.5 * I * std::exp(ik * u.X);
-  for (int q = 0; q < M; ++q) {
-    const double D = u.X - grid.x(q);
-    const cdouble rl = u.rl[q], rm = u.rm[q];
-    cdouble el = std::exp(lam0 * D), em = std::exp(mu0 * D) * rm;
-    cdouble series = el * inv_l[0];
-    double bound = 1.0;
-    for (int m = 1; m < 100000; ++m) {
-      extend(m);
-      el *= rl;
-      const cdouble t = el * inv_l[m] - em * inv_m[m];
-      series += t;
-      em *= rm;
-      bound *= u.decay[q];
-      if (bound < 1e-18 || std::norm(t) < 1e-34 * std::norm(series)) break;
-    }
-    out(q) += far_factor * series;
-  }
-  return u.point + (M_PI / M) * out;
+Eigen::MatrixXcd steady_operator(const CollocationGrid& grid, const RowKernel& kernel) {
+  Eigen::MatrixXcd K;
+  steady_kernel(grid, kernel, K);
+  return grid.isolated_steady.cast<cdouble>() + (M_PI / grid.M) * K;
 }
 
 Eigen::VectorXd log_weights(int M, double theta_t) {
@@ -402,37 +353,107 @@ PanelLayout other_blades_layout(const SubsonicFrame& f) {
   return out;
 }
 
+namespace {
+
+// One column of the system matrix into split storage (ar, ai), in real arithmetic:
+//   a_i = (S_i + w K_i) - iku + ((C_i + w (P_i - rho0)) + ev) inv_B   (C, P: nullptr at M = 0).
+BLADEROW_SIMD_CLONES
+void assemble_column(int M, const double* S, const cdouble* K, cdouble iku, double w,
+                     const cdouble* C, const cdouble* P, cdouble rho0, cdouble ev, double inv_B,
+                     double* __restrict ar, double* __restrict ai) {
+  const double* k = reinterpret_cast<const double*>(K);
+  for (int i = 0; i < M; ++i) {
+    ar[i] = (S[i] + w * k[2 * i]) - iku.real();
+    ai[i] = w * k[2 * i + 1] - iku.imag();
+  }
+  if (C == nullptr) return;
+  const double* c = reinterpret_cast<const double*>(C);
+  const double* p = reinterpret_cast<const double*>(P);
+  for (int i = 0; i < M; ++i) {
+    const double cr = (c[2 * i] + w * (p[2 * i] - rho0.real())) + ev.real();
+    const double ci = (c[2 * i + 1] + w * (p[2 * i + 1] - rho0.imag())) + ev.imag();
+    ar[i] += cr * inv_B;
+    ai[i] += ci * inv_B;
+  }
+}
+
+// e^{i mu x_j} per (k, M, grid): the last ones per thread.
+const Eigen::VectorXcd& kept_mu_phase(const SubsonicFrame& f, const CollocationGrid& grid) {
+  thread_local double k = -1.0, mach = -1.0;
+  thread_local Eigen::VectorXcd e;
+  if (k != f.k || mach != f.mach || e.size() != grid.M) {
+    e.resize(grid.M);
+    for (int j = 0; j < grid.M; ++j) e(j) = std::exp(cdouble(0.0, f.mu * grid.x(j)));
+    k = f.k;
+    mach = f.mach;
+  }
+  return e;
+}
+
+// The right-hand sides depend on (k, M, grid) only: the last ones per thread.
+const Eigen::MatrixXcd& kept_right_hand_sides(const SubsonicFrame& f, const CollocationGrid& grid) {
+  thread_local double rhs_k = -1.0, rhs_mach = -1.0;
+  thread_local Eigen::MatrixXcd rhs;
+  if (rhs_k != f.k || rhs_mach != f.mach || rhs.rows() != grid.M) {
+    rhs = right_hand_sides(f, grid);
+    rhs_k = f.k;
+    rhs_mach = f.mach;
+  }
+  return rhs;
+}
+
+}  // namespace
+
 CanonicalForces subsonic_forces(const SubsonicFrame& f, const IsolatedDifference& iso,
                                 double beta_transformed, int terms) {
   const CollocationGrid& grid = collocation_grid(terms);
   const int M = grid.M;
   const RowKernel kernel(f.s2, f.xi2, beta_transformed);
-  Eigen::MatrixXcd A = steady_operator(grid, kernel);
+  thread_local Eigen::MatrixXcd K;
+  steady_kernel(grid, kernel, K);
   const Eigen::VectorXcd u = subsonic_upstream(grid, kernel, f.khat);
   const cdouble ik(0.0, f.khat);
-  A.rowwise() -= ((ik * std::exp(ik)) * u).transpose();
-  if (f.kappa > 0.0) A += correction(f, iso, beta_transformed, grid);
-  // The right-hand sides depend on (k, M, grid) only: the last ones per thread.
-  thread_local double rhs_k = -1.0, rhs_mach = -1.0;
-  thread_local Eigen::MatrixXcd rhs;
-  if (rhs_k != f.k || rhs_mach != f.mach || rhs.rows() != M) {
-    rhs = right_hand_sides(f, grid);
-    rhs_k = f.k;
-    rhs_mach = f.mach;
+  const Eigen::VectorXcd iku = (ik * std::exp(ik)) * u;
+  thread_local Correction c;
+  const bool corrected = f.kappa > 0.0;
+  if (corrected) correction(f, iso, beta_transformed, grid, c);
+  // [A | rhs] in the split storage of solve_dense_split, one pass over the M^2 entries:
+  //   A(i, j) = S''(i, j) - ik e^{ik} u(j) + (C_iso(i, j) + w (P - rho0(j)) + ev(j)) / B.
+  const Eigen::MatrixXcd& rhs = kept_right_hand_sides(f, grid);
+  const int ld = dense_split_ld(M);
+  thread_local std::vector<double> re, im;
+  re.assign(static_cast<std::size_t>(ld) * (M + 3), 0.0);
+  im.assign(re.size(), 0.0);
+  const double w = M_PI / M;
+  for (int j = 0; j < M; ++j) {
+    double* ar = re.data() + static_cast<std::size_t>(j) * ld;
+    double* ai = im.data() + static_cast<std::size_t>(j) * ld;
+    const std::size_t at = static_cast<std::size_t>(M) * j;
+    if (corrected) {
+      assemble_column(M, grid.isolated_steady.data() + at, K.data() + at, iku(j), w,
+                      c.iso->data() + at, c.P.data() + at, c.rho0(j), c.ev(j), 1.0 / f.B, ar, ai);
+    } else {
+      assemble_column(M, grid.isolated_steady.data() + at, K.data() + at, iku(j), w, nullptr,
+                      nullptr, 0.0, 0.0, 0.0, ar, ai);
+    }
+  }
+  for (int col = 0; col < 3; ++col) {
+    double* br = re.data() + static_cast<std::size_t>(M + col) * ld;
+    double* bi = im.data() + static_cast<std::size_t>(M + col) * ld;
+    for (int i = 0; i < M; ++i) br[i] = rhs(i, col).real(), bi[i] = rhs(i, col).imag();
   }
   // Gaussian elimination with |Re| + |Im| pivoting (dense_solve.hpp: Eigen's partialPivLu
   // takes one hypot per pivot candidate, as much as the elimination at M ~ 30).
-  const Eigen::MatrixXcd q = solve_dense(A, rhs);
+  thread_local Eigen::MatrixXcd q;
+  solve_dense_split(M, 3, re.data(), im.data(), q);
   if (!q.allFinite()) throw std::runtime_error("subsonic cascade: singular collocation system");
   CanonicalForces forces;
-  const double w = M_PI / M;
-  Eigen::VectorXcd emu(M);
-  for (int j = 0; j < M; ++j) emu(j) = std::exp(cdouble(0.0, f.mu * grid.x(j)));
-  for (int c = 0; c < 3; ++c) {
-    for (int j = 0; j < M; ++j) {
-      const cdouble p = emu(j) * q(j, c);
-      forces.F(c) += w * p;
-      forces.X(c) += w * p * grid.x(j);
+  const Eigen::VectorXcd& emu = kept_mu_phase(f, grid);
+  for (int j = 0; j < M; ++j) {
+    for (int col = 0; col < 3; ++col) {
+      const cdouble p = emu(j) * q(j, col);
+      forces.F(col) += w * p;
+      forces.X(col) += w * p * grid.x(j);
     }
   }
   return forces;

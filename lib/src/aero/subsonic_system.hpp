@@ -46,15 +46,16 @@ struct PanelLayout {
 };
 PanelLayout other_blades_layout(const SubsonicFrame& frame);
 
-/// C(i, j) += w (rho(x_i - x_j) - rho0(j)) on the collocation grid, for a series rho on
-/// `layout` (PanelSeries::integral of a series on it: counts[p] + 1 terms per panel), as
-/// beta-independent Chebyshev values at the pairs (kept per thread) times rho's coefficients:
-/// equal to evaluating rho at each pair, to rounding.
-void add_pair_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
-                     const Eigen::VectorXcd& rho0, double w, Eigen::MatrixXcd& C);
+/// C(i, j) += w (rho(x_i - x_j) - rho0(j)) on the collocation grid, for rho the PanelIntegral of
+/// a series on `layout`, by chebyshev_sums at the pairs i + j <= M - 1 (kept per thread for
+/// the last layout and grid; (M-1-j, M-1-i) takes the value of (i, j): the same difference to
+/// rounding): equal to evaluating rho at each pair, to rounding.
+void add_pair_values(const PanelIntegral& rho, const PanelLayout& layout,
+                     const CollocationGrid& grid, const Eigen::VectorXcd& rho0, double w,
+                     Eigen::MatrixXcd& C);
 
-/// rho at T_j = -1 - x_j (out[j], j < M) and at -2 (out[M]), by the same kept basis.
-void end_values(const PanelSeries& rho, const PanelLayout& layout, const CollocationGrid& grid,
+/// rho at T_j = -1 - x_j (out[j], j < M) and at -2 (out[M]), by the same kept points.
+void end_values(const PanelIntegral& rho, const PanelLayout& layout, const CollocationGrid& grid,
                 std::vector<std::complex<double>>& out);
 
 /// upstream_functional(grid, kernel, k) (cascade_pressure.hpp; the same terms and near rule)
