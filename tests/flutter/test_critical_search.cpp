@@ -8,13 +8,16 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "bladerow/aero/aero_interpolant.hpp"
 #include "bladerow/aero/subsonic_cascade.hpp"
 #include "bladerow/flutter/flutter_search.hpp"
+#include "bladerow/flutter/k_grid.hpp"
 #include "bladerow/structure/dof_model.hpp"
+#include "flutter/cusp_sides.hpp"
 #include "flutter/spectral_model.hpp"
 #include "flutter/tail_certificate.hpp"
 #include "flutter_rows.hpp"
@@ -249,6 +252,58 @@ TEST(CriticalSearch, RefinementStaysOffABreakpoint) {
       EXPECT_NEAR(got.critical()->speed / ref.critical()->speed, 1.0, 1e-6) << got.FullReport();
     }
   }
+}
+
+// A hump on the side of a cusp (flutter/cusp_sides.hpp). Smooth Whitehead tables plus, below a
+// breakpoint b, the cusp term i c u (1 - u / w) on l_aa (u = sqrt(b - k), zero for u >= w,
+// w = 0.6 u_s with u_s = sqrt(b - g), g the grid point below b's point b (1 - 1e-6)): mu_bar of
+// the torsion modes rises from the tip to an interior maximum at u = w / 2 and back, unstable
+// on a window that neither b (1 - 1e-6) nor g sees. The reference: the all-branch search on a
+// 400-point grid over [g, b (1 - 1e-6)]. The plain grid's all-branch search (no cusp-side
+// screen) misses it (the first check: this test can fail); the critical search, whose screen
+// flags the side and steps through its extra points, equals the reference.
+TEST(CriticalSearch, ResolvesAHumpOnTheSideOfACusp) {
+  const BladeRow row = make_row(12, Pattern::Random, DofModel::Coupled, 0.002);
+  const double b = 0.8, c = 32.0;
+  const CriticalCase cc{12, Pattern::Random, DofModel::Coupled, 0.002, 0.05, 3.0, 40};
+  const std::vector<double> grid =
+      make_k_grid(cc.k_min, cc.k_max, cc.points, KSpacing::Logarithmic, {b});
+  const double g = *std::prev(std::lower_bound(grid.begin(), grid.end(), b * (1.0 - 2e-6)));
+  const double w = 0.6 * std::sqrt(b - g);
+  const AeroTableFn smooth = interpolated_whitehead_aero(r12::geometry(), 12, 0.0, 0.05, 3.0);
+  AeroCache aero([&](double k) {
+    AeroTable t = smooth(k);
+    const double u = k < b ? std::sqrt(b - k) : w;
+    const double hump = u < w ? c * u * (1.0 - u / w) : 0.0;
+    for (AeroCoefficients& a : t.per_r) a.motion(1, 1) += std::complex<double>(0.0, hump);
+    return t;
+  });
+  FlutterOptions fine =
+      options_for(cc, EigenBackend::DensePhysical, FlutterSearchMode::AllBranches);
+  fine.locus.k_min = g;
+  fine.locus.k_max = b * (1.0 - kBreakpointOffset);
+  fine.locus.k_points = 400;
+  fine.locus.spacing = KSpacing::Linear;
+  const FlutterSummary ref = find_flutter(row, aero, fine);
+  ASSERT_NE(ref.critical(), nullptr) << ref.FullReport();
+  const FlutterCrossing hump = *ref.critical();
+  ASSERT_GT(hump.k, g);
+  ASSERT_LT(hump.k, b);
+
+  FlutterOptions o = options_for(cc, EigenBackend::DensePhysical, FlutterSearchMode::AllBranches);
+  o.locus.breakpoints = {b};
+  const FlutterSummary plain = find_flutter(row, aero, o);
+  ASSERT_NE(plain.critical(), nullptr) << plain.FullReport();
+  EXPECT_GT(plain.critical()->speed, 1.5 * hump.speed) << "the plain grid sees the hump";
+
+  o.search = FlutterSearchMode::Critical;
+  const FlutterSummary got = find_flutter(row, aero, o);
+  ASSERT_NE(got.critical(), nullptr) << got.FullReport();
+  EXPECT_EQ(got.search, "critical");
+  EXPECT_GE(got.flagged_sides, 1);
+  EXPECT_LE(got.side_points, detail::CuspSides::kPointsPerSide * got.flagged_sides);
+  EXPECT_NEAR(got.critical()->speed / hump.speed, 1.0, 1e-8) << got.FullReport();
+  EXPECT_NEAR(got.critical()->k / hump.k, 1.0, 1e-8);
 }
 
 TEST(CriticalSearch, ModeNamesRoundTrip) {

@@ -8,6 +8,7 @@
 
 #include "fast/least_stable_bound.hpp"
 #include "flutter/crossing_refinement.hpp"
+#include "flutter/cusp_sides.hpp"
 #include "flutter/tail_certificate.hpp"
 #include "flutter/tracker.hpp"
 
@@ -215,6 +216,7 @@ std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralM
   out.search = "critical";
   out.scan_stop_k = grid.front();
   ScanState state;
+  CuspSides sides(row, aero, lo.breakpoints);
   std::size_t wait = 0, backoff = 1;
   std::size_t at = grid.size() - 1;     // the index of `previous`
   std::optional<ModeSet> with_vectors;  // a solve with vectors at grid[at], if the scan has one
@@ -240,6 +242,16 @@ std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralM
       current = scan_point(model, aero, k, counters);
     }
     ++state.locus_points;
+    // A flagged side of a breakpoint (cusp_sides.hpp) is stepped through its extra points.
+    for (const double x : sides.points_inside(current.k, previous.k, state.best)) {
+      ScanPoint inside = scan_point(model, aero, x, counters);
+      ++state.locus_points;
+      ++out.side_points;
+      if (step_matters(previous, inside, state.best)) {
+        resolve_step(model, aero, options, inside.k, previous.k, state, counters);
+      }
+      previous = std::move(inside);
+    }
     if (step_matters(previous, current, state.best)) {
       ModeSet lowest = resolve_step(model, aero, options, current.k, previous.k, state, counters);
       if (!with_vectors && lowest.k == k) with_vectors = std::move(lowest);
@@ -254,6 +266,8 @@ std::optional<FlutterSummary> critical_scan(const BladeRow& row, const SpectralM
       [](const FlutterCrossing& x, const FlutterCrossing& y) { return x.speed < y.speed; });
   out.crossings = std::move(state.crossings);
   out.locus_points = state.locus_points;
+  out.side_probes = sides.probes();
+  out.flagged_sides = sides.flagged_sides();
   if (out.crossings.empty()) {
     out.status = FlutterStatus::StableOverRange;
   } else {

@@ -13,6 +13,9 @@
 //     since a crossing inside the step has V = nu_bar / k >= nu_bar / k_hi (eq. 13); or a step
 //     whose count of unstable eigenvalues changes without such an eigenvalue. A resolved
 //     step's onset brackets are refined when the same bound allows a speed below the best.
+//     With breakpoints (subsonic tables), a step beside one is first screened for a hump of
+//     mu_bar on the cusp's side (cusp_sides.hpp: the tuned row of the mean blade at a probe);
+//     a flagged side is stepped through its extra points with the same rule.
 //  3. As soon as a crossing is known, the tail certificate (tail_certificate.hpp) is tried
 //     from the resolved step's lower end (its solve with vectors, no new solve): where it
 //     covers a whole grid step or more, the scan jumps to the lowest grid point it covers and

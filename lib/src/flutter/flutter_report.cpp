@@ -36,6 +36,10 @@ std::string cost(const FlutterSummary& s) {
        << (s.tail_certificate                           ? " by the tail certificate"
            : s.scan_stop_k > s.k_min && !s.all_branches ? " by the frequency floor"
                                                         : " (end of grid)");
+    if (s.side_probes > 0) {
+      os << "; cusp sides (docs/compressible.md §9): " << s.side_probes << " probe tables, "
+         << s.flagged_sides << " flagged, " << s.side_points << " extra points";
+    }
   }
   return os.str();
 }

@@ -77,6 +77,15 @@ struct FlutterSummary {
   double scan_stop_k = 0.0;
   bool tail_certificate = false;
   int certificate_solves = 0;  ///< critical: eigen-solves (with vectors) of the tail certificate
+  /// critical, tables with breakpoints: the cusp-side screen (docs/compressible.md §9): its
+  /// probe tables (at most one per scan step beside a breakpoint: the tuned row of the mean
+  /// blade at the side's u-midpoint, u = sqrt(|k - b|)), the sides it flagged (a tuned mode's
+  /// 3-point quadratic in u has an interior maximum above -1e-4 at a speed that could beat the
+  /// best), and the extra eigenvalue-only scan points on them (4 per flagged side, equally
+  /// spaced in u). A screen, not a proof: see flutter/cusp_sides.hpp.
+  int side_probes = 0;
+  int flagged_sides = 0;
+  int side_points = 0;
 
   /// Every crossing found (critical search: the refined onset crossings only), by flutter speed
   /// ascending.
