@@ -24,6 +24,16 @@ double breakpoint_beside(const std::vector<double>& breakpoints, double k) {
   return 0.0;
 }
 
+/// k moved to 2e-7 (relative) from a breakpoint it lies within 1e-7 of, on its own side: a
+/// subsonic source refuses a k on an acoustic resonance (AcousticResonanceError;
+/// crossing_refinement.cpp keeps the same gap), and a probe or side point is one evaluation.
+double off_breakpoints(double k, const std::vector<double>& breakpoints) {
+  for (const double b : breakpoints) {
+    if (std::abs(k - b) <= 1e-7 * b) return k < b ? b * (1.0 - 2e-7) : b * (1.0 + 2e-7);
+  }
+  return k;
+}
+
 /// The quadratic through (u[i], f[i]), i = 0, 1, 2 (distinct u), at x (Lagrange form).
 double quadratic(const double (&u)[3], const double (&f)[3], double x) {
   double q = 0.0;
@@ -130,9 +140,10 @@ std::vector<double> CuspSides::points_inside(double k_lo, double k_hi, double be
   const double b_hi = breakpoint_beside(breakpoints_, k_hi);
   const double b_lo = breakpoint_beside(breakpoints_, k_lo);
   if (!(b_hi > 0.0) && !(b_lo > 0.0)) return out;
-  const double k_probe = b_hi > 0.0 && b_lo > 0.0 ? 0.5 * (k_lo + k_hi)
-                         : b_hi > 0.0             ? b_hi - 0.25 * (b_hi - k_lo)
-                                                  : b_lo + 0.25 * (k_hi - b_lo);
+  const double k_probe = off_breakpoints(b_hi > 0.0 && b_lo > 0.0 ? 0.5 * (k_lo + k_hi)
+                                         : b_hi > 0.0             ? b_hi - 0.25 * (b_hi - k_lo)
+                                                                  : b_lo + 0.25 * (k_hi - b_lo),
+                                         breakpoints_);
   for (const auto& [tip, far, b] : {std::tuple{k_hi, k_lo, b_hi}, std::tuple{k_lo, k_hi, b_lo}}) {
     if (!(b > 0.0)) continue;
     const auto [w_lo, w_hi] = screen(b, tip, far, k_probe, k_hi, best);
@@ -141,7 +152,7 @@ std::vector<double> CuspSides::points_inside(double k_lo, double k_hi, double be
     const double side = far < b ? -1.0 : 1.0;
     for (int j = 0; j < kPointsPerSide; ++j) {
       const double x = w_lo + (w_hi - w_lo) * (j + 0.5) / kPointsPerSide;
-      const double k = b + side * x * x;
+      const double k = off_breakpoints(b + side * x * x, breakpoints_);
       if (k > k_lo * (1.0 + 1e-9) && k < k_hi * (1.0 - 1e-9)) out.push_back(k);
     }
   }

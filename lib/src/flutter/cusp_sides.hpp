@@ -34,8 +34,11 @@
 // as a 3-point quadratic in u, and whose part above 0 is at least the point spacing in u wide
 // (window / kPointsPerSide). It misses humps with a stable tuned parent (mistuning that
 // destabilises), humps narrower than the spacing, and cusps a 3-point quadratic in u
-// misrepresents. Incompressible tables (no breakpoints): nothing is evaluated, the scan is
-// unchanged.
+// misrepresents. kMargin and kRise are absolute in mu_bar, set on Rotor 12 (mass ratio 258.5,
+// torsion mu_bar ~ 1e-4 - 1e-3): a row whose aerodynamic damping is much smaller (a heavier
+// blade) is screened less sharply. The all-branch search (FlutterSearchMode::AllBranches, the
+// default's) has no screen yet. Incompressible tables (no breakpoints): nothing is evaluated,
+// the scan is unchanged.
 #include <map>
 #include <vector>
 
