@@ -20,6 +20,8 @@ using detail::blade_means;
 using detail::BladeMeans;
 using detail::cd;
 using detail::circulant_blocks;
+using detail::circular_index;
+using detail::throw_preconditioner_singular;
 
 namespace {
 
@@ -37,15 +39,6 @@ double smallest_singular_value(const cd* t, int d) {
   const Eigen::Map<const Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> m(t, d,
                                                                                                d);
   return Eigen::JacobiSVD<Eigen::MatrixXcd>(m).singularValues()(d - 1);
-}
-
-[[noreturn]] void singular(const std::string& what, cd sigma) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "singular system: CirculantPreconditioner: " << what << " is singular to working precision"
-     << " at sigma = " << sigma.real() << (sigma.imag() < 0 ? " - " : " + ")
-     << std::abs(sigma.imag()) << "i";
-  throw SingularSystemError(os.str());
 }
 
 }  // namespace
@@ -67,10 +60,6 @@ std::vector<cd> block_dft(int n, int rows, int cols, const std::vector<cd>& bloc
 Eigen::Map<const RowMajor> block(const std::vector<cd>& flat, int m, int rows, int cols) {
   return Eigen::Map<const RowMajor>(flat.data() + static_cast<std::size_t>(m) * rows * cols, rows,
                                     cols);
-}
-
-int wrap(int m, int n) {
-  return ((m % n) + n) % n;
 }
 
 // D~_m, dL~_m, dR~_m: (1/N) sum_s (.)_s e^{-i beta_m s} of the deviations D_s(sigma), L_s -
@@ -136,14 +125,14 @@ void add_axis_coupling(const RowImpedance& model, const BladeMeans& mean,
                        const DeviationWaves& waves, int r, int rq, Eigen::MatrixXcd& blk) {
   const int n = model.blades(), d = model.dofs(), da = model.aero().block_size();
   const std::vector<cd>& a = model.aero().flat_symbol();
-  const int m = wrap(r - rq, n);
+  const int m = circular_index(r - rq, n);
   blk += mean.l_bar * block(a, r, da, da) * block(waves.dr, m, da, d);
   blk += block(waves.dl, m, d, da) * block(a, rq, da, da) * mean.r_bar;
   // sum_r'' dL~_{r - r''} A_r'' dR~_{r'' - r'}: O(N d^2 da^2) per block, no allocation.
   for (int r2 = 0; r2 < n; ++r2) {
-    const cd* l = waves.dl.data() + static_cast<std::size_t>(wrap(r - r2, n)) * d * da;
+    const cd* l = waves.dl.data() + static_cast<std::size_t>(circular_index(r - r2, n)) * d * da;
     const cd* c = a.data() + static_cast<std::size_t>(r2) * da * da;
-    const cd* rr = waves.dr.data() + static_cast<std::size_t>(wrap(r2 - rq, n)) * da * d;
+    const cd* rr = waves.dr.data() + static_cast<std::size_t>(circular_index(r2 - rq, n)) * da * d;
     for (int u = 0; u < da; ++u) {
       for (int v = 0; v < da; ++v) {
         for (int i = 0; i < d; ++i) {
@@ -164,7 +153,7 @@ Eigen::MatrixXcd coarse_block(const RowImpedance& model, const BladeMeans& mean,
   Eigen::MatrixXcd e(static_cast<Eigen::Index>(k) * d, static_cast<Eigen::Index>(k) * d);
   for (int p = 0; p < k; ++p) {
     for (int q = 0; q < k; ++q) {
-      const int r = coarse[p], rq = coarse[q], m = wrap(r - rq, n);
+      const int r = coarse[p], rq = coarse[q], m = circular_index(r - rq, n);
       Eigen::MatrixXcd blk = block(waves.dev, m, d, d);
       if (p == q) blk += block(t, r, d, d);
       if (axes) add_axis_coupling(model, mean, waves, r, rq, blk);
@@ -177,6 +166,15 @@ Eigen::MatrixXcd coarse_block(const RowImpedance& model, const BladeMeans& mean,
 }  // namespace
 
 namespace detail {
+
+void throw_preconditioner_singular(const std::string& what, cd sigma) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "singular system: CirculantPreconditioner: " << what << " is singular to working precision"
+     << " at sigma = " << sigma.real() << (sigma.imag() < 0 ? " - " : " + ")
+     << std::abs(sigma.imag()) << "i";
+  throw SingularSystemError(os.str());
+}
 
 BladeMeans blade_means(const RowImpedance& model, bool axes) {
   const int n = model.blades(), d = model.dofs(), da = model.aero().block_size();
@@ -248,7 +246,8 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
     coarse_lu_.compute(coarse_block(model, mean, waves, t, coarse_, axes));
     const double rcond = coarse_lu_.rcond();
     if (!(rcond > static_cast<double>(k) * d * std::numeric_limits<double>::epsilon())) {
-      singular("the coarse block E_S (" + std::to_string(k) + " waves)", sigma);
+      throw_preconditioner_singular("the coarse block E_S (" + std::to_string(k) + " waves)",
+                                    sigma);
     }
   }
 
@@ -259,7 +258,7 @@ CirculantPreconditioner::CirculantPreconditioner(const RowImpedance& model, cd s
   inverse_.resize(t.size());
   const double rcond = detail::invert_blocks(n, d, t.data(), 0.0, inverse_.data());
   if (!(rcond > static_cast<double>(n) * d * std::numeric_limits<double>::epsilon())) {
-    singular("the circulant part T_r outside the coarse set", sigma);
+    throw_preconditioner_singular("the circulant part T_r outside the coarse set", sigma);
   }
   for (int r : coarse_) {
     std::fill_n(inverse_.begin() + static_cast<std::ptrdiff_t>(r) * dd, dd, cd(0.0));

@@ -7,6 +7,7 @@
 // wave r at the shift sigma: T_r(sigma) = M_bar + L_bar A_r R_bar - sigma K_bar, A_r the
 // aerodynamic operator's da x da symbol (beta_r = 2 pi r / N).
 #include <complex>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -14,6 +15,16 @@
 #include "bladerow/fast/row_impedance.hpp"
 
 namespace bladerow::detail {
+
+/// m mod n in [0, n) (n > 0): the wave or blade index of a circular offset.
+inline int circular_index(int m, int n) {
+  return ((m % n) + n) % n;
+}
+
+/// Throws SingularSystemError "singular system: CirculantPreconditioner: <what> is singular to
+/// working precision at sigma = ..." (both shift preconditioners: one shift-solve path).
+[[noreturn]] void throw_preconditioner_singular(const std::string& what,
+                                                std::complex<double> sigma);
 
 struct BladeMeans {
   Eigen::MatrixXcd m_bar;

@@ -5,14 +5,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <Eigen/Dense>
 
-#include "bladerow/operators/singular_system_error.hpp"
 #include "fast/block_kernels.hpp"
 #include "fast/circulant_symbol.hpp"
 #include "fast/fft_engine.hpp"
@@ -25,20 +23,6 @@ namespace detail {
 namespace {
 
 using RowMajor = Eigen::Matrix<cd, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-int wrap(int m, int n) {
-  return ((m % n) + n) % n;
-}
-
-// The same message as the circulant preconditioner's (the two are one shift-solve path).
-[[noreturn]] void singular(const std::string& what, cd sigma) {
-  std::ostringstream os;
-  os.precision(17);
-  os << "singular system: CirculantPreconditioner: " << what << " is singular to working precision"
-     << " at sigma = " << sigma.real() << (sigma.imag() < 0 ? " - " : " + ")
-     << std::abs(sigma.imag()) << "i";
-  throw SingularSystemError(os.str());
-}
 
 // DOF j is tuned when K_s(j) and row j and column j of M_s are the same on every blade.
 std::vector<bool> tuned_dof_flags(const RowImpedance& model) {
@@ -117,7 +101,8 @@ ReducedPreconditioner::ReducedPreconditioner(const RowImpedance& model, cd sigma
     }
   }
   if (!(worst_rcond > static_cast<double>(t) * std::numeric_limits<double>::epsilon())) {
-    singular("the tuned-DOF blocks T_TT,r of the reduced preconditioner", sigma);
+    throw_preconditioner_singular("the tuned-DOF blocks T_TT,r of the reduced preconditioner",
+                                  sigma);
   }
   // Influence blocks c_m = (1/N) sum_r s_r e^{+i beta_r m} (blade-major: entry k of c_m at
   // m u^2 + k).
@@ -136,7 +121,7 @@ ReducedPreconditioner::ReducedPreconditioner(const RowImpedance& model, cd sigma
     const ImpedanceBlocks& blade = model.blade(b);
     for (int j = 0; j < u; ++j) {
       for (int s : rows) {
-        const cd* c = influence.data() + static_cast<std::size_t>(wrap(s - b, n)) * u * u;
+        const cd* c = influence.data() + static_cast<std::size_t>(circular_index(s - b, n)) * u * u;
         for (int i = 0; i < u; ++i) {
           cd value = c[i * u + j];
           if (s == b) {
