@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flutter/branch_matching.hpp"
+#include "flutter/breakpoint_rules.hpp"
 
 namespace bladerow::detail {
 
@@ -109,20 +110,8 @@ FlutterCrossing from_sample(const SpectralModel& model, AeroCache& aero, const B
   return c;
 }
 
-/// Relative distance kept between a trial point and a breakpoint (RootLocusOptions::
-/// breakpoints): a subsonic source refuses a k on an acoustic resonance (AcousticResonanceError,
-/// |beta - beta_res| < 1e-9 rad; beta_res is proportional to k, so 1e-7 relative is >= 1e-9 rad
-/// for every resonant angle above 0.01 rad), and Brent's iterates approach a crossing on the
-/// cusp's tip without bound.
-constexpr double kBreakpointGap = 1e-7;
-
-/// The breakpoint within kBreakpointGap (relative) of k, or NaN.
-double breakpoint_near(double k, const std::vector<double>& breakpoints) {
-  for (const double p : breakpoints) {
-    if (std::abs(k - p) <= kBreakpointGap * p * (1.0 + 1e-9)) return p;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
-}
+// Brent's iterates approach a crossing on a cusp's tip without bound: its trial points keep
+// the gap of breakpoint_rules.hpp.
 
 /// A trial point k inside the bracket (lo, hi) off every breakpoint's gap: k itself, or the
 /// edge of the gap it lies in that is strictly inside the bracket, on the side of `best` (the

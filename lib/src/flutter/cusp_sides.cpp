@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "bladerow/fast/tuned_symbol.hpp"
-#include "bladerow/flutter/k_grid.hpp"
+#include "flutter/breakpoint_rules.hpp"
 #include "structure/mean_blade.hpp"
 
 namespace bladerow::detail {
@@ -19,19 +19,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// The breakpoint whose grid point b (1 - kBreakpointOffset) is k (make_k_grid's rule), or 0.
 double breakpoint_beside(const std::vector<double>& breakpoints, double k) {
   for (const double b : breakpoints) {
-    if (std::abs(b * (1.0 - kBreakpointOffset) - k) <= 1e-12 * k) return b;
+    if (std::abs(point_beside(b) - k) <= 1e-12 * k) return b;
   }
   return 0.0;
 }
 
-/// k moved to 2e-7 (relative) from a breakpoint it lies within 1e-7 of, on its own side: a
-/// subsonic source refuses a k on an acoustic resonance (AcousticResonanceError;
-/// crossing_refinement.cpp keeps the same gap), and a probe or side point is one evaluation.
+/// k moved to twice the gap (breakpoint_rules.hpp) from a breakpoint whose gap it lies in, on
+/// its own side: a probe or side point is one table evaluation.
 double off_breakpoints(double k, const std::vector<double>& breakpoints) {
-  for (const double b : breakpoints) {
-    if (std::abs(k - b) <= 1e-7 * b) return k < b ? b * (1.0 - 2e-7) : b * (1.0 + 2e-7);
-  }
-  return k;
+  const double b = breakpoint_near(k, breakpoints);
+  if (std::isnan(b)) return k;
+  return k < b ? b * (1.0 - 2.0 * kBreakpointGap) : b * (1.0 + 2.0 * kBreakpointGap);
 }
 
 /// The quadratic through (u[i], f[i]), i = 0, 1, 2 (distinct u), at x (Lagrange form).

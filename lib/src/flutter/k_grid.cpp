@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "flutter/breakpoint_rules.hpp"
 #include "structure/validation.hpp"
 
 namespace bladerow {
@@ -60,7 +61,7 @@ std::vector<double> make_k_grid(double k_min, double k_max, int points, KSpacing
                                   detail::format_value(b) + ")");
     }
     if (!(b > k_min && b < k_max)) continue;
-    const double x = b * (1.0 - kBreakpointOffset);
+    const double x = detail::point_beside(b);
     if (x > k_min && x < k_max) k.push_back(x);
   }
   std::sort(k.begin(), k.end());

@@ -6,9 +6,9 @@
 #include <limits>
 #include <utility>
 
-#include "bladerow/flutter/k_grid.hpp"
 #include "bladerow/operators/dft_matrix.hpp"
 #include "bladerow/structure/dof_model.hpp"
+#include "flutter/breakpoint_rules.hpp"
 #include "linalg/dense_product.hpp"
 #include "solvers/model_blocks.hpp"
 
@@ -146,7 +146,7 @@ bool range_clear(const SubInterval& s, double z_lo, double z_hi, Eigen::VectorXd
 double next_sample(double k_prev, double k_min, const std::vector<double>& breakpoints) {
   double k = std::max(k_min, k_prev / kSampleRatio);
   for (const double b : breakpoints) {
-    const double p = b * (1.0 - kBreakpointOffset);
+    const double p = point_beside(b);
     if (p > k && p < k_prev * (1.0 - 1e-12)) k = p;
   }
   return k;

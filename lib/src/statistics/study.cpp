@@ -212,9 +212,8 @@ void modes_records(const PreparedStudy& st, const BladeRow& row, std::vector<Sam
 
 /// Fills rec (the façade does not throw: its status is the record's).
 void flutter_record(const PreparedStudy& st, const BladeRow& row, SampleRecord& rec) {
-  const FlutterRange& range = st.spec.flutter->range;
   Problem p(row, AeroSource::tables(st.flutter_tables, "study tables", st.flutter_breakpoints));
-  p.k_range = range;
+  p.k_range = st.spec.flutter->range;
   // Only the flutter point is recorded: the critical search (flutter_search.hpp,
   // FlutterSearchMode) unless the study's options ask for another one.
   AnalysisOptions options = st.spec.flutter->options;
